@@ -1,0 +1,199 @@
+"""Command line: ``sftrail simulate | modes | waves`` (also ``python -m sftrail``).
+
+Options map onto configuration keys (speeds in km/h and angles in degrees here, SI inside).
+Every value is checked before any computation; a bad one stops the command with exit code 2
+and one line naming it. A failed run leaves no output file.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+
+from . import __version__
+from .config import ConfigError, load_config, set_value
+from .params import Model
+
+EXIT_USAGE = 2
+
+# option -> configuration key it sets
+SIMULATE_KEYS = {
+    "heading": "sea.heading", "speed": "run.speed", "depth": "tunnel.depth", "seed": "run.seed",
+    "drag_coefficient": "hydrodynamics.drag_coefficient", "length": "tunnel.length",
+    "pre_run": "run.pre_run", "duration": "run.duration",
+}
+
+
+class Parser(argparse.ArgumentParser):
+    def error(self, message):
+        self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
+
+
+def _common(p):
+    p.add_argument("-o", "--output", required=True, help="NetCDF file to write")
+    p.add_argument("--config", help="YAML file merged over the defaults")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="override one configuration value, e.g. tunnel.mooring_stiffness=1e8")
+    p.add_argument("-q", "--quiet", action="store_true", help="no progress messages")
+
+
+def _sea(p, states=True):
+    if states:
+        p.add_argument("--sea", help="sea state: operational, rough, calm, regular (or a configured name)")
+    p.add_argument("--wave-height", help="m: significant height (JONSWAP) or height (regular)")
+    p.add_argument("--wave-period", help="s: peak period (JONSWAP) or period (regular)")
+    p.add_argument("--seed", help="random seed (>= 0)")
+
+
+def parser() -> Parser:
+    top = Parser(prog="sftrail", description=__doc__.splitlines()[0])
+    top.add_argument("--version", action="version", version=f"sftrail {__version__}")
+    sub = top.add_subparsers(dest="command", required=True, parser_class=Parser)
+
+    s = sub.add_parser("simulate", help="one passage (or a no-train record) to NetCDF")
+    _common(s)
+    _sea(s)
+    s.add_argument("--heading", help="deg, wave direction to tunnel axis, 0..180 (90 = beam sea)")
+    s.add_argument("--speed", help="km/h")
+    s.add_argument("--mooring-spacing", help="m, or 'none' for the land track")
+    s.add_argument("--depth", help="m, still water level to tube axis")
+    s.add_argument("--drag-coefficient", help="Cd (0 switches drag off)")
+    s.add_argument("--irregularity", help="german-low, german-high or none")
+    s.add_argument("--length", help="m, tunnel length")
+    s.add_argument("--pre-run", help="s of waves before the vehicle enters")
+    s.add_argument("--points", help="comma-separated observation points, m")
+    s.add_argument("--no-train", action="store_true", help="tunnel and track under waves only")
+    s.add_argument("--duration", help="s, record length with --no-train")
+
+    m = sub.add_parser("modes", help="natural frequencies and mode shapes to NetCDF")
+    _common(m)
+    m.add_argument("--mooring-spacing", required=True, help="m")
+    m.add_argument("--count", default="10", help="number of modes (default 10)")
+    m.add_argument("--wet", action="store_true", help="include the added mass of the water")
+    m.add_argument("--length", help="m, tunnel length")
+
+    w = sub.add_parser("waves", help="a wave elevation record and its spectrum to NetCDF")
+    _common(w)
+    _sea(w)
+    w.add_argument("--duration", help="s (default run.duration)")
+    w.add_argument("--segment", default="100", help="s, Welch segment length (default 100)")
+    return top
+
+
+def _assign(cfg, key, raw, option):
+    try:
+        set_value(cfg, f"{key}={raw}")
+    except ConfigError as exc:
+        raise ConfigError(option, raw, exc.allowed) from None
+
+
+def _sea_options(cfg, args):
+    if getattr(args, "sea", None) is not None:
+        _assign(cfg, "sea.state", args.sea, "--sea")
+    state = cfg["sea"]["state"]
+    for option, raw, key_jonswap, key_regular in (
+        ("--wave-height", args.wave_height, "significant_wave_height", "wave_height"),
+        ("--wave-period", args.wave_period, "peak_period", "wave_period"),
+    ):
+        if raw is None:
+            continue
+        if state == "regular":
+            _assign(cfg, f"sea.regular.{key_regular}", raw, option)
+        elif state in cfg["sea"]["states"]:
+            _assign(cfg, f"sea.states.{state}.{key_jonswap}", raw, option)
+        else:
+            raise ConfigError(option, raw, f"does not apply to sea state {state!r}")
+    if args.seed is not None:
+        _assign(cfg, "run.seed", args.seed, "--seed")
+
+
+def resolve(args) -> Model:
+    """Configuration from the file, the --set overrides, then the named options."""
+    cfg = load_config(args.config, args.set)
+    _sea_options(cfg, args)
+    if args.command == "simulate":
+        for name, key in SIMULATE_KEYS.items():
+            raw = getattr(args, name)
+            if raw is not None:
+                _assign(cfg, key, raw, "--" + name.replace("_", "-"))
+        if args.mooring_spacing is not None:
+            _assign(cfg, "tunnel.mooring_spacing", "null" if args.mooring_spacing.lower() == "none"
+                    else args.mooring_spacing, "--mooring-spacing")
+        if args.irregularity is not None:
+            _assign(cfg, "irregularity.spectrum", args.irregularity, "--irregularity")
+        if args.points is not None:
+            try:
+                cfg["run"]["points"] = [float(p) for p in args.points.split(",") if p.strip()]
+            except ValueError:
+                raise ConfigError("--points", args.points, "must be comma-separated numbers (m)") from None
+        if args.no_train:
+            cfg["run"]["train"] = False
+        elif args.duration is not None:
+            raise ConfigError("--duration", args.duration, "applies only with --no-train")
+    elif args.command == "modes":
+        if args.mooring_spacing.lower() == "none":
+            raise ConfigError("--mooring-spacing", args.mooring_spacing, "modes need a tunnel: give a spacing in m")
+        _assign(cfg, "tunnel.mooring_spacing", args.mooring_spacing, "--mooring-spacing")
+        if args.length is not None:
+            _assign(cfg, "tunnel.length", args.length, "--length")
+    elif args.command == "waves":
+        if args.duration is not None:
+            _assign(cfg, "run.duration", args.duration, "--duration")
+    model = Model.from_config(cfg)
+    if args.command == "waves" and model.sea.kind == "calm":
+        raise ConfigError("--sea", "calm", "has no waves to record; use operational, rough or regular")
+    return model
+
+
+def _positive_int(raw, option):
+    try:
+        value = int(raw)
+    except ValueError:
+        raise ConfigError(option, raw, "must be a whole number >= 1") from None
+    if value < 1:
+        raise ConfigError(option, raw, "must be a whole number >= 1")
+    return value
+
+
+def _positive_float(raw, option):
+    try:
+        value = float(raw)
+    except ValueError:
+        raise ConfigError(option, raw, "must be a number > 0") from None
+    if not value > 0:
+        raise ConfigError(option, raw, "must be a number > 0")
+    return value
+
+
+def main(argv=None) -> int:
+    from .solver import SimulationError
+
+    args = parser().parse_args(argv)
+    log = None if args.quiet else (lambda msg: print(f"sftrail: {msg}", file=sys.stderr, flush=True))
+    try:
+        model = resolve(args)
+        if args.command == "modes":
+            count = _positive_int(args.count, "--count")
+        if args.command == "waves":
+            segment = _positive_float(args.segment, "--segment")
+    except ConfigError as exc:
+        print(f"sftrail: error: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+    from . import io, outputs
+
+    started = time.perf_counter()
+    try:
+        if args.command == "simulate":
+            ds = outputs.simulate(model, log=log)
+        elif args.command == "modes":
+            ds = outputs.modes(model, count, args.wet)
+        else:
+            ds = outputs.sea(model, model.run.duration, segment)
+        io.write(ds, args.output, model.output.compression_level)
+    except SimulationError as exc:
+        print(f"sftrail: error: {exc}", file=sys.stderr)
+        return exc.exit_code
+    if log:
+        log(f"wrote {args.output} in {time.perf_counter() - started:.1f} s")
+    return 0

@@ -1,0 +1,96 @@
+"""Morison wave forces on the tube: Froude-Krylov, added mass and linearised drag (Eqs. 3-7).
+
+Per metre of tube (full tube), with u the vertical water particle velocity and w the tube's
+vertical displacement:
+
+    f = rho A (1 + Ca) du/dt - rho A Ca d2w/dt2 + b (u - dw/dt)          (Eqs. 3-5)
+
+where A = pi D^2 / 4 and b is the drag coefficient linearised by stochastic linearisation
+(Eq. 4). The acceleration and velocity terms of w go to the left-hand side as the added-mass
+and drag matrices (Eq. 7a, 7b); the rest is the excitation (Eq. 7c).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .beam import gauss_points, shape_functions
+from .waves import WaveField
+
+
+def section_area(diameter: float) -> float:
+    """Displaced cross-section pi D^2 / 4, m^2."""
+    return np.pi * diameter**2 / 4.0
+
+
+def added_mass_per_length(ca: float, rho: float, diameter: float) -> float:
+    """Hydrodynamic (added) mass Ca rho pi D^2 / 4, kg/m (Eq. 7a)."""
+    return ca * rho * section_area(diameter)
+
+
+def inertia_force_coefficient(ca: float, rho: float, diameter: float) -> float:
+    """(1 + Ca) rho pi D^2 / 4, kg/m: force per metre per unit particle acceleration (Eq. 7c)."""
+    return (1.0 + ca) * rho * section_area(diameter)
+
+
+def linearised_drag(cd: float, rho: float, diameter: float, sigma_relative) -> np.ndarray:
+    """Linearised drag coefficient b = 1/2 Cd rho D sqrt(8/pi) sigma_rel, N s/m^2 (Eq. 4).
+
+    ``sigma_relative`` is the standard deviation (m/s) of the relative velocity u - dw/dt.
+    """
+    return 0.5 * cd * rho * diameter * np.sqrt(8.0 / np.pi) * np.asarray(sigma_relative, dtype=float)
+
+
+def velocity_std(field: WaveField, depth: float, water_depth: float) -> float:
+    """Standard deviation of the vertical particle velocity at the tube axis, m/s."""
+    u = np.abs(field.complex_velocity(depth, water_depth))
+    return float(np.sqrt(0.5 * np.sum(u**2)))
+
+
+def truncate(field: WaveField, depth: float, water_depth: float, tolerance: float,
+             inertia_coefficient: float, drag: float) -> WaveField:
+    """Drop the weakest components whose summed load amplitude is <= ``tolerance`` of the total.
+
+    At the tube's depth most high-frequency components are attenuated by many orders of
+    magnitude (exp(-k d)); dropping them changes the load by at most ``tolerance`` (relative).
+    """
+    if field.size == 0 or tolerance <= 0:
+        return field
+    u = np.abs(field.complex_velocity(depth, water_depth))
+    weight = u * (inertia_coefficient * field.omega + drag)
+    order = np.argsort(weight)
+    cumulative = np.cumsum(weight[order])
+    dropped = order[cumulative <= tolerance * cumulative[-1]]
+    keep = np.setdiff1d(np.arange(field.size), dropped)
+    return WaveField(omega=field.omega[keep], amplitude=field.amplitude[keep], phase=field.phase[keep],
+                     k=field.k[keep], kappa=field.kappa[keep], ramp_time=field.ramp_time)
+
+
+def element_velocity_amplitudes(field: WaveField, x_mid: np.ndarray, depth: float, water_depth: float):
+    """Complex amplitudes (n_elements, n_components) of u at element midpoints, m/s."""
+    u = field.complex_velocity(depth, water_depth)
+    return u[None, :] * np.exp(-1j * np.outer(x_mid, field.kappa))
+
+
+def load_amplitudes(field: WaveField, origin: float, element_length: float, n_elements: int,
+                    drag: np.ndarray, inertia_coefficient: float, depth: float, water_depth: float,
+                    share: float = 1.0, quadrature: int = 4) -> np.ndarray:
+    """Consistent nodal excitation amplitudes (Eq. 7c) of a uniform tube mesh.
+
+    Returns Q (2 (n_elements + 1), n_components), complex, N per component, such that the
+    nodal load vector is F(t) = Re[Q exp(i w t)]. ``drag`` is b per element (N s/m^2);
+    ``share`` scales the load (the tube share carried by the modelled half).
+    """
+    u = field.complex_velocity(depth, water_depth)                 # (n_k,)
+    q = np.zeros((2 * (n_elements + 1), field.size), dtype=complex)
+    starts = origin + element_length * np.arange(n_elements)
+    force_factor = inertia_coefficient * 1j * field.omega[None, :] + drag[:, None]   # (n_el, n_k)
+    points, weights = gauss_points(quadrature)
+    for xi, w in zip(points, weights):
+        n = shape_functions(xi, element_length)                     # (4,)
+        local = force_factor * u[None, :] * np.exp(-1j * np.outer(starts + xi * element_length, field.kappa))
+        local *= share * w * element_length
+        for a in range(4):
+            rows = 2 * np.arange(n_elements) + a
+            q[rows] += n[a] * local
+    return q

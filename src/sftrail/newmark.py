@@ -1,0 +1,77 @@
+"""Newmark-beta time integration, average-acceleration variant (beta = 1/4, gamma = 1/2).
+
+Unconditionally stable and without numerical damping for linear systems. With effective
+stiffness A = K + a0 M + a1 C, a step solves A u1 = F1 + M (a0 u + a2 v + a3 a) + C (a1 u + a4 v + a5 a).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+BETA = 0.25
+GAMMA = 0.5
+
+
+@dataclass(frozen=True)
+class Newmark:
+    dt: float
+    beta: float = BETA
+    gamma: float = GAMMA
+
+    @property
+    def a0(self):
+        return 1.0 / (self.beta * self.dt**2)
+
+    @property
+    def a1(self):
+        return self.gamma / (self.beta * self.dt)
+
+    @property
+    def a2(self):
+        return 1.0 / (self.beta * self.dt)
+
+    @property
+    def a3(self):
+        return 1.0 / (2.0 * self.beta) - 1.0
+
+    @property
+    def a4(self):
+        return self.gamma / self.beta - 1.0
+
+    @property
+    def a5(self):
+        return self.dt / 2.0 * (self.gamma / self.beta - 2.0)
+
+    def effective(self, k, c, m):
+        """Effective stiffness K + a0 M + a1 C."""
+        return k + self.a0 * m + self.a1 * c
+
+    def history(self, u, v, a):
+        """(mass vector, damping vector): M and C multiply these in the step's right-hand side."""
+        return self.a0 * u + self.a2 * v + self.a3 * a, self.a1 * u + self.a4 * v + self.a5 * a
+
+    def update(self, u, v, a, u1):
+        """Velocity and acceleration at the end of a step with new displacement u1."""
+        a1 = self.a0 * (u1 - u) - self.a2 * v - self.a3 * a
+        v1 = v + self.dt * ((1.0 - self.gamma) * a + self.gamma * a1)
+        return v1, a1
+
+
+def integrate_linear(m, c, k, force, u0, v0, dt: float, n_steps: int):
+    """Displacements of a small dense linear system M u'' + C u' + K u = force(t), n_steps steps."""
+    m, c, k = (np.atleast_2d(np.asarray(x, dtype=float)) for x in (m, c, k))
+    nm = Newmark(dt)
+    u = np.atleast_1d(np.asarray(u0, dtype=float))
+    v = np.atleast_1d(np.asarray(v0, dtype=float))
+    a = np.linalg.solve(m, np.atleast_1d(force(0.0)) - c @ v - k @ u)
+    inverse = np.linalg.inv(nm.effective(k, c, m))
+    out = [u.copy()]
+    for n in range(1, n_steps + 1):
+        hm, hc = nm.history(u, v, a)
+        u1 = inverse @ (np.atleast_1d(force(n * dt)) + m @ hm + c @ hc)
+        v, a = nm.update(u, v, a, u1)
+        u = u1
+        out.append(u.copy())
+    return np.array(out)

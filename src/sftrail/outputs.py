@@ -1,0 +1,118 @@
+"""The three products of the command line as xarray datasets: a run, a modal analysis, a sea."""
+
+from __future__ import annotations
+
+import time as clock
+
+import numpy as np
+import xarray as xr
+
+from . import io, solver, waves
+from .params import Model
+from .structure import build
+
+
+def simulate(model: Model, log=None) -> xr.Dataset:
+    """Run the pre-run and the passage (or the no-train record) and describe the result."""
+    started = clock.perf_counter()
+    structure = build(model)
+    exc = solver.excitation(model)
+    pre = solver.pre_run(model, structure, exc, log=log)
+    points = np.asarray(model.run.points)
+    v = io.variable
+    coords = {"x": v(("x",), points, "m", "observation point along the tunnel from its entrance")}
+    if model.run.train:
+        res = solver.passage(model, structure, exc, pre, log=log)
+        coords["time"] = v(("time",), res.time, "s", "time since the first wheelset entered the tunnel")
+        coords["wheelset"] = v(("wheelset",), np.arange(1, 5), "1", "wheelset number, 1 leading")
+        data = {
+            "carbody_displacement": v(("time",), res.carbody_displacement, "m",
+                                      "carbody vertical displacement from its position at entry (upward)"),
+            "carbody_acceleration": v(("time",), res.carbody_acceleration, "m s-2", "carbody vertical acceleration"),
+            "sft_displacement": v(("time", "x"), res.sft_displacement, "m", "tunnel vertical displacement (upward)"),
+            "wheelset_displacement": v(("time", "wheelset"), res.wheelset_displacement, "m",
+                                       "wheelset vertical displacement (upward, static deflection included)"),
+            "wheel_rail_force": v(("time", "wheelset"), res.wheel_rail_force, "N",
+                                  "wheel-rail contact force at one wheel, compression positive"),
+            "max_carbody_displacement": v((), res.max_carbody_displacement, "m",
+                                          "maximum absolute carbody displacement during the passage"),
+            "max_carbody_acceleration": v((), res.max_carbody_acceleration, "m s-2",
+                                          "maximum absolute carbody acceleration during the passage"),
+            "max_sft_displacement": v(("x",), res.max_sft_displacement, "m",
+                                      "maximum absolute tunnel displacement during the passage"),
+            "max_wheel_rail_force": v(("wheelset",), res.max_wheel_rail_force, "N", "maximum wheel-rail force"),
+            "min_wheel_rail_force": v(("wheelset",), res.min_wheel_rail_force, "N", "minimum wheel-rail force"),
+            "static_wheel_load": v((), res.static_wheel_load, "N", "static load of one wheel"),
+            "contact_loss_duration": v(("wheelset",), res.contact_loss_duration, "s",
+                                       "total time the wheel was out of contact"),
+            "contact_loss_events": v(("wheelset",), res.contact_loss_events, "1", "number of wheel lift-offs"),
+        }
+        extra = {"passage_steps": res.steps, "contact_iterations_max": res.contact_iterations_max}
+    else:
+        res = solver.no_train(model, structure, exc, pre)
+        coords["time"] = v(("time",), res.time, "s", "time since the end of the pre-run")
+        data = {
+            "sft_displacement": v(("time", "x"), res.sft_displacement, "m", "tunnel vertical displacement (upward)"),
+            "max_sft_displacement": v(("x",), res.max_sft_displacement, "m", "maximum absolute tunnel displacement"),
+        }
+        extra = {}
+    if structure.mesh is not None:
+        mesh = structure.mesh
+        coords["element_x"] = v(("element",), mesh.midpoints, "m", "tube element midpoint")
+        data["drag_linearised"] = v(("element",), pre.drag, "N s m-2",
+                                    "linearised drag coefficient b per metre of the whole tube (Eq. 4)")
+    ds = xr.Dataset(data, coords=coords)
+    ds.attrs.update(io.provenance(model, "simulate"))
+    alpha, beta, f1 = structure.rayleigh
+    ds.attrs.update({
+        "structure_dofs": structure.n,
+        "tunnel_present": int(structure.mesh is not None),
+        "tunnel_element_length_m": structure.mesh.element_length if structure.mesh else 0.0,
+        "rayleigh_alpha_per_s": alpha, "rayleigh_beta_s": beta, "rayleigh_anchor_f1_hz": f1,
+        "drag_iterations": pre.iterations, "drag_last_change": pre.drag_change,
+        "wave_components": exc.field.size, "wave_components_loading": exc.loads.size,
+        "wall_time_s": round(clock.perf_counter() - started, 3),
+        **extra,
+    })
+    return ds
+
+
+def modes(model: Model, count: int, wet: bool) -> xr.Dataset:
+    freqs, x, shapes, structure = solver.modes(model, count, wet)
+    v = io.variable
+    ds = xr.Dataset(
+        {"frequency": v(("mode",), freqs, "Hz", f"natural frequency ({'wet' if wet else 'dry'})"),
+         "shape": v(("mode", "x"), shapes, "1", "tube mode shape, largest displacement +1")},
+        coords={"mode": v(("mode",), np.arange(1, freqs.size + 1), "1", "mode number"),
+                "x": v(("x",), x, "m", "position along the tunnel")},
+    )
+    ds.attrs.update(io.provenance(model, "modes"))
+    ds.attrs.update({"wet": int(wet), "structure_dofs": structure.n})
+    return ds
+
+
+def sea(model: Model, duration: float, segment: float) -> xr.Dataset:
+    """A wave elevation record at the tunnel entrance, its Welch PSD and the target spectrum."""
+    exc = solver.excitation(model)
+    rate = model.output.wave_rate
+    t = np.arange(int(round(duration * rate)) + 1) / rate
+    eta = exc.field.elevation(t, 0.0)
+    f, psd = waves.welch_psd(eta, rate, segment)
+    s = model.sea
+    if s.kind == "jonswap":
+        target = waves.jonswap(f, s.height, s.period, s.gamma, s.sigma_below, s.sigma_above)
+        band = (f >= s.frequency_min) & (f <= s.frequency_max)
+        target = np.where(band, target, 0.0)
+    else:
+        target = np.zeros_like(f)
+    v = io.variable
+    ds = xr.Dataset(
+        {"elevation": v(("time",), eta, "m", "sea surface elevation at the tunnel entrance"),
+         "psd": v(("frequency",), psd, "m2 Hz-1", "one-sided PSD of the elevation record (Welch, Hann)"),
+         "psd_target": v(("frequency",), target, "m2 Hz-1", "target spectrum over the simulated band")},
+        coords={"time": v(("time",), t, "s", "time"),
+                "frequency": v(("frequency",), f, "Hz", "frequency")},
+    )
+    ds.attrs.update(io.provenance(model, "waves"))
+    ds.attrs.update({"welch_segment_s": segment, "significant_wave_height_from_record_m": 4.0 * float(np.std(eta))})
+    return ds

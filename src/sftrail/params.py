@@ -1,0 +1,392 @@
+"""Frozen parameter sets of the model, built from a resolved configuration.
+
+``Model.from_config`` is the one place where configuration values are checked and converted
+to SI (km/h to m/s, degrees to radians). Physics modules receive these objects and never read
+the configuration themselves.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, field
+
+from .config import ConfigError, choice, flag, lookup, number
+
+KMH = 1.0 / 3.6  # m/s per km/h
+
+SEA_STATES_EXTRA = ("calm", "regular")
+SOLVERS = ("reference",)
+
+
+@dataclass(frozen=True)
+class Sea:
+    """Sea state. ``kind`` is 'jonswap', 'regular' or 'calm'."""
+
+    kind: str
+    name: str
+    height: float            # m: Hs (jonswap) or crest-to-trough H (regular)
+    period: float            # s: Tp (jonswap) or T (regular)
+    heading: float           # rad, wave direction to tunnel axis
+    gamma: float
+    sigma_below: float
+    sigma_above: float
+    frequency_min: float     # Hz
+    frequency_max: float     # Hz
+    repeat_period: float     # s
+    load_truncation: float
+    ramp_time: float         # s
+    gravity: float           # m s-2
+    water_density: float     # kg m-3
+
+
+@dataclass(frozen=True)
+class Hydrodynamics:
+    added_mass_coefficient: float
+    drag_coefficient: float
+    drag_tolerance: float
+    drag_max_iterations: int
+
+
+@dataclass(frozen=True)
+class Tunnel:
+    length: float                 # m
+    depth: float                  # m, axis below still water
+    seabed_clearance: float       # m
+    youngs_modulus: float         # N m-2
+    second_moment_of_area: float  # m4
+    outer_diameter: float         # m
+    mass_per_length: float        # kg m-1
+    mooring_stiffness: float      # N m-1 per station
+    mooring_spacing: float | None  # m, None = land track
+    damping_ratio: float
+    damping_frequency_ratio: float
+
+    @property
+    def water_depth(self) -> float:
+        return self.depth + self.seabed_clearance
+
+    @property
+    def bending_stiffness(self) -> float:
+        return self.youngs_modulus * self.second_moment_of_area
+
+    @property
+    def present(self) -> bool:
+        return self.mooring_spacing is not None
+
+
+@dataclass(frozen=True)
+class Vehicle:
+    """Whole-vehicle values of Table 1 (the model halves masses and inertias)."""
+
+    carbody_mass: float
+    bogie_mass: float
+    wheelset_mass: float
+    carbody_pitch_inertia: float
+    bogie_pitch_inertia: float
+    primary_stiffness: float
+    primary_damping: float
+    secondary_stiffness: float
+    secondary_damping: float
+    bogie_semi_distance: float
+    wheelset_semi_distance: float
+    wheel_radius: float
+
+    @property
+    def wheelbase_span(self) -> float:
+        """Distance from first to last wheelset, m."""
+        return 2.0 * (self.bogie_semi_distance + self.wheelset_semi_distance)
+
+
+@dataclass(frozen=True)
+class Track:
+    rail_bending_stiffness: float  # N m2
+    rail_mass_per_length: float    # kg m-1
+    pad_stiffness: float
+    pad_damping: float
+    sleeper_spacing: float
+    sleeper_mass: float
+    ballast_mass: float
+    ballast_stiffness: float
+    ballast_damping: float
+    subgrade_stiffness: float
+    subgrade_damping: float
+
+    @property
+    def mass_per_length(self) -> float:
+        """Mass of one rail line per metre of track, kg m-1."""
+        return self.rail_mass_per_length + (self.sleeper_mass + self.ballast_mass) / self.sleeper_spacing
+
+
+@dataclass(frozen=True)
+class Contact:
+    hertz_constant: float  # G, m N^(-2/3)
+
+
+@dataclass(frozen=True)
+class Irregularity:
+    spectrum: str                 # name, or 'none'
+    roughness: float              # A_v, m2 rad/m
+    cutoff_high: float            # Omega_c, rad/m
+    cutoff_low: float             # Omega_r, rad/m
+    wavelength_min: float         # m
+    wavelength_max: float         # m
+    repeat_length: float          # m
+    fade_in_length: float         # m
+
+    @property
+    def present(self) -> bool:
+        return self.spectrum != "none"
+
+
+@dataclass(frozen=True)
+class Run:
+    speed: float                  # m s-1
+    seed: int
+    pre_run: float                # s
+    train: bool
+    duration: float               # s, no-train runs
+    points: tuple[float, ...]     # m, tube observation points
+
+
+@dataclass(frozen=True)
+class Numerics:
+    solver: str
+    time_step: float
+    pre_run_time_step: float
+    no_train_time_step: float
+    wave_load_time_step: float
+    rail_element_length: float
+    tunnel_element_length: float
+    contact_tolerance: float
+    contact_max_iterations: int
+    track_margin: float
+
+
+@dataclass(frozen=True)
+class Output:
+    rate: float
+    wave_rate: float
+    compression_level: int
+
+
+@dataclass(frozen=True)
+class Model:
+    sea: Sea
+    hydro: Hydrodynamics
+    tunnel: Tunnel
+    vehicle: Vehicle
+    track: Track
+    contact: Contact
+    irregularity: Irregularity
+    run: Run
+    numerics: Numerics
+    output: Output
+    config: dict = field(compare=False, repr=False)
+
+    def as_attributes(self) -> dict:
+        """Flat ``group.name`` -> value map of every parameter (SI), for NetCDF attributes."""
+        out = {}
+        for group in ("sea", "hydro", "tunnel", "vehicle", "track", "contact", "irregularity",
+                      "run", "numerics", "output"):
+            for key, value in asdict(getattr(self, group)).items():
+                if value is None:
+                    value = "none"
+                elif isinstance(value, bool):
+                    value = int(value)
+                elif isinstance(value, tuple):
+                    value = list(value)
+                out[f"{group}.{key}"] = value
+        return out
+
+    @classmethod
+    def from_config(cls, cfg: dict) -> "Model":
+        return cls(
+            sea=_sea(cfg), hydro=_hydro(cfg), tunnel=_tunnel(cfg), vehicle=_vehicle(cfg),
+            track=_track(cfg), contact=_contact(cfg), irregularity=_irregularity(cfg),
+            run=_run(cfg), numerics=_numerics(cfg), output=_output(cfg), config=cfg,
+        )
+
+
+def _sea(cfg):
+    states = lookup(cfg, "sea.states")
+    if not isinstance(states, dict):
+        raise ConfigError("sea.states", states, "must map names to significant_wave_height and peak_period")
+    name = choice(cfg, "sea.state", list(states) + list(SEA_STATES_EXTRA))
+    if name == "calm":
+        kind, height, period = "calm", 0.0, 1.0
+    elif name == "regular":
+        kind = "regular"
+        height = number(cfg, "sea.regular.wave_height", minimum=0.0)
+        period = number(cfg, "sea.regular.wave_period", positive=True)
+    else:
+        kind = "jonswap"
+        height = number(cfg, f"sea.states.{name}.significant_wave_height", minimum=0.0)
+        period = number(cfg, f"sea.states.{name}.peak_period", positive=True)
+    fmin = number(cfg, "sea.frequency_min", positive=True)
+    fmax = number(cfg, "sea.frequency_max", positive=True)
+    if fmax <= fmin:
+        raise ConfigError("sea.frequency_max", fmax, f"must exceed sea.frequency_min={fmin:g}")
+    return Sea(
+        kind=kind, name=name, height=height, period=period,
+        heading=math.radians(number(cfg, "sea.heading", minimum=0.0, maximum=180.0)),
+        gamma=number(cfg, "sea.peak_enhancement", minimum=1.0),
+        sigma_below=number(cfg, "sea.spectral_width_below", positive=True),
+        sigma_above=number(cfg, "sea.spectral_width_above", positive=True),
+        frequency_min=fmin, frequency_max=fmax,
+        repeat_period=number(cfg, "sea.repeat_period", positive=True),
+        load_truncation=number(cfg, "sea.load_truncation", minimum=0.0, maximum=0.1),
+        ramp_time=number(cfg, "sea.ramp_time", minimum=0.0),
+        gravity=number(cfg, "constants.gravity", positive=True),
+        water_density=number(cfg, "constants.water_density", positive=True),
+    )
+
+
+def _hydro(cfg):
+    return Hydrodynamics(
+        added_mass_coefficient=number(cfg, "hydrodynamics.added_mass_coefficient", minimum=0.0),
+        drag_coefficient=number(cfg, "hydrodynamics.drag_coefficient", minimum=0.0),
+        drag_tolerance=number(cfg, "hydrodynamics.drag_tolerance", positive=True),
+        drag_max_iterations=number(cfg, "hydrodynamics.drag_max_iterations", minimum=1, integer=True),
+    )
+
+
+def _tunnel(cfg):
+    length = number(cfg, "tunnel.length", positive=True)
+    spacing = lookup(cfg, "tunnel.mooring_spacing")
+    if isinstance(spacing, str) and spacing.lower() == "none":
+        spacing = None
+    if spacing is not None:
+        spacing = number(cfg, "tunnel.mooring_spacing", positive=True)
+        if spacing >= length:
+            raise ConfigError("tunnel.mooring_spacing", spacing,
+                              f"must be in (0, tunnel.length={length:g}) m, or none")
+    depth = number(cfg, "tunnel.depth", positive=True)
+    diameter = number(cfg, "tunnel.outer_diameter", positive=True)
+    if spacing is not None and depth <= diameter / 2:
+        raise ConfigError("tunnel.depth", depth,
+                          f"must exceed the tube radius {diameter / 2:g} m (tube below the surface)")
+    return Tunnel(
+        length=length, depth=depth,
+        seabed_clearance=number(cfg, "tunnel.seabed_clearance", minimum=diameter / 2),
+        youngs_modulus=number(cfg, "tunnel.youngs_modulus", positive=True),
+        second_moment_of_area=number(cfg, "tunnel.second_moment_of_area", positive=True),
+        outer_diameter=diameter,
+        mass_per_length=number(cfg, "tunnel.mass_per_length", positive=True),
+        mooring_stiffness=number(cfg, "tunnel.mooring_stiffness", positive=True),
+        mooring_spacing=spacing,
+        damping_ratio=number(cfg, "tunnel.damping_ratio", minimum=0.0, maximum=1.0),
+        damping_frequency_ratio=number(cfg, "tunnel.damping_frequency_ratio", minimum=1.0),
+    )
+
+
+def _vehicle(cfg):
+    keys = [f for f in Vehicle.__dataclass_fields__]
+    values = {k: number(cfg, f"vehicle.{k}", minimum=0.0 if k.endswith("damping") else None,
+                        positive=not k.endswith("damping")) for k in keys}
+    return Vehicle(**values)
+
+
+def _track(cfg):
+    get = lambda k, **kw: number(cfg, f"track.{k}", **kw)  # noqa: E731
+    return Track(
+        rail_bending_stiffness=get("rail_youngs_modulus", positive=True) * get("rail_second_moment_of_area", positive=True),
+        rail_mass_per_length=get("rail_mass_per_length", positive=True),
+        pad_stiffness=get("pad_stiffness", positive=True), pad_damping=get("pad_damping", minimum=0.0),
+        sleeper_spacing=get("sleeper_spacing", positive=True), sleeper_mass=get("sleeper_mass", positive=True),
+        ballast_mass=get("ballast_mass", positive=True), ballast_stiffness=get("ballast_stiffness", positive=True),
+        ballast_damping=get("ballast_damping", minimum=0.0),
+        subgrade_stiffness=get("subgrade_stiffness", positive=True),
+        subgrade_damping=get("subgrade_damping", minimum=0.0),
+    )
+
+
+def _contact(cfg):
+    coefficient = number(cfg, "contact.hertz_coefficient", positive=True)
+    exponent = number(cfg, "contact.hertz_radius_exponent")
+    radius = number(cfg, "vehicle.wheel_radius", positive=True)
+    return Contact(hertz_constant=coefficient * radius ** exponent)
+
+
+def _irregularity(cfg):
+    spectra = lookup(cfg, "irregularity.spectra")
+    name = choice(cfg, "irregularity.spectrum", list(spectra) + ["none"])
+    if name == "none":
+        roughness, high, low = 0.0, 1.0, 1.0
+    else:
+        roughness = number(cfg, f"irregularity.spectra.{name}.roughness", minimum=0.0)
+        high = number(cfg, f"irregularity.spectra.{name}.cutoff_high", positive=True)
+        low = number(cfg, f"irregularity.spectra.{name}.cutoff_low", positive=True)
+    lmin = number(cfg, "irregularity.wavelength_min", positive=True)
+    lmax = number(cfg, "irregularity.wavelength_max", positive=True)
+    if lmax <= lmin:
+        raise ConfigError("irregularity.wavelength_max", lmax, f"must exceed irregularity.wavelength_min={lmin:g}")
+    repeat = number(cfg, "irregularity.repeat_length", positive=True)
+    if repeat < lmax:
+        raise ConfigError("irregularity.repeat_length", repeat, f"must be >= wavelength_max={lmax:g}")
+    return Irregularity(
+        spectrum=name, roughness=roughness, cutoff_high=high, cutoff_low=low,
+        wavelength_min=lmin, wavelength_max=lmax, repeat_length=repeat,
+        fade_in_length=number(cfg, "irregularity.fade_in_length", minimum=0.0),
+    )
+
+
+def _run(cfg):
+    length = number(cfg, "tunnel.length", positive=True)
+    raw = lookup(cfg, "run.points")
+    if raw is None:
+        spacing = number(cfg, "run.observation_spacing", positive=True)
+        extra = lookup(cfg, "run.extra_points") or []
+        if not isinstance(extra, list):
+            raise ConfigError("run.extra_points", extra, "must be a list of positions in m")
+        points = [spacing * i for i in range(1, int(length / spacing) + 1) if spacing * i < length]
+        points += [float(p) for p in extra if 0.0 < float(p) < length]
+        if not points:
+            points = [length / 2]
+    else:
+        if not isinstance(raw, (list, tuple)) or not raw:
+            raise ConfigError("run.points", raw, "must be a non-empty list of positions in m")
+        points = []
+        for p in raw:
+            if isinstance(p, bool) or not isinstance(p, (int, float)) or not (0.0 < p < length):
+                raise ConfigError("run.points", p, f"each point must be a number in (0, {length:g}) m")
+            points.append(float(p))
+    return Run(
+        speed=number(cfg, "run.speed", positive=True) * KMH,
+        seed=number(cfg, "run.seed", minimum=0, integer=True),
+        pre_run=number(cfg, "run.pre_run", minimum=0.0),
+        train=flag(cfg, "run.train"),
+        duration=number(cfg, "run.duration", positive=True),
+        points=tuple(sorted(set(points))),
+    )
+
+
+def _numerics(cfg):
+    track_spacing = number(cfg, "track.sleeper_spacing", positive=True)
+    rail = number(cfg, "numerics.rail_element_length", positive=True)
+    ratio = track_spacing / rail
+    if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
+        raise ConfigError("numerics.rail_element_length", rail,
+                          f"must divide track.sleeper_spacing={track_spacing:g} m into whole elements")
+    tunnel_el = number(cfg, "numerics.tunnel_element_length", positive=True)
+    length = number(cfg, "tunnel.length", positive=True)
+    if tunnel_el > length / 4:
+        raise ConfigError("numerics.tunnel_element_length", tunnel_el, f"must be <= tunnel.length/4 = {length / 4:g} m")
+    return Numerics(
+        solver=choice(cfg, "numerics.solver", SOLVERS),
+        time_step=number(cfg, "numerics.time_step", positive=True, maximum=0.01),
+        pre_run_time_step=number(cfg, "numerics.pre_run_time_step", positive=True, maximum=1.0),
+        no_train_time_step=number(cfg, "numerics.no_train_time_step", positive=True, maximum=1.0),
+        wave_load_time_step=number(cfg, "numerics.wave_load_time_step", positive=True, maximum=1.0),
+        rail_element_length=rail, tunnel_element_length=tunnel_el,
+        contact_tolerance=number(cfg, "numerics.contact_tolerance", positive=True),
+        contact_max_iterations=number(cfg, "numerics.contact_max_iterations", minimum=1, integer=True),
+        track_margin=number(cfg, "numerics.track_margin", minimum=0.0),
+    )
+
+
+def _output(cfg):
+    return Output(
+        rate=number(cfg, "output.rate", positive=True),
+        wave_rate=number(cfg, "output.wave_rate", positive=True),
+        compression_level=number(cfg, "output.compression_level", minimum=0, maximum=9, integer=True),
+    )

@@ -1,0 +1,431 @@
+"""Time-domain solution of the train-track-tube system (paper Eqs. 19, 20).
+
+A run has two phases.
+
+1. Pre-run: the tube and track under waves, without the vehicle, for ``run.pre_run`` seconds
+   at the pre-run time step (its content is sub-hertz). The linearised drag coefficient b of
+   each tube element (Eq. 4) is iterated on this pre-run until it settles: start from the
+   particle-velocity standard deviation, rerun with the relative-velocity standard deviation of
+   the previous pass (measured over its second half), stop when b changes by less than
+   ``hydrodynamics.drag_tolerance``.
+2. Passage: the vehicle enters in static equilibrium with its first wheelset at the tunnel
+   entrance (x = 0) and runs until its last wheelset leaves (x = L). Each Newmark step solves
+   the structure for the wave load and for a unit load at each wheel in one banded solve, then
+   solves the four Hertz contact equations, condensed onto the contact points, by Newton until
+   the displacement change between iterations is below the tolerance of Eq. 20.
+"""
+
+from __future__ import annotations
+
+import time as clock
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import contact, hydrodynamics, irregularity, vehicle, waves
+from .newmark import Newmark
+from .params import Model
+from .randomness import streams
+from .structure import TUBE_SHARE, BandedCholesky, Structure, build
+
+CHUNK = 256  # time steps of wave load evaluated at once
+
+
+class SimulationError(RuntimeError):
+    """The numerical solution failed; ``exit_code`` tells the command line which way."""
+
+    exit_code = 3
+
+
+class NumericalError(SimulationError):
+    exit_code = 3
+
+
+class ContactConvergenceError(SimulationError):
+    exit_code = 4
+
+
+@dataclass
+class Excitation:
+    """The seeded random inputs of a run."""
+
+    field: waves.WaveField        # the whole sea at the surface
+    loads: waves.WaveField        # components that reach the tube
+    profile: irregularity.Profile
+
+
+def excitation(model: Model) -> Excitation:
+    rng = streams(model.run.seed)
+    t = model.tunnel
+    field_ = waves.realise(model.sea, rng["waves"], t.water_depth)
+    profile = irregularity.realise(model.irregularity, rng["irregularity"])
+    loads = field_
+    if t.present and field_.size:
+        ci = hydrodynamics.inertia_force_coefficient(model.hydro.added_mass_coefficient,
+                                                      model.sea.water_density, t.outer_diameter)
+        b0 = hydrodynamics.linearised_drag(model.hydro.drag_coefficient, model.sea.water_density,
+                                           t.outer_diameter, hydrodynamics.velocity_std(field_, t.depth, t.water_depth))
+        loads = hydrodynamics.truncate(field_, t.depth, t.water_depth, model.sea.load_truncation, ci, float(b0))
+    return Excitation(field_, loads, profile)
+
+
+class WaveLoad:
+    """Nodal wave excitation (Eq. 7c) of the tube share, F(t) = Re[Q e^{i w t}] ramp(t)."""
+
+    def __init__(self, model: Model, structure: Structure, loads: waves.WaveField, drag: np.ndarray):
+        t = model.tunnel
+        self.field = loads
+        self.n = structure.n
+        self.active = structure.mesh is not None and loads.size > 0
+        if not self.active:
+            return
+        ci = hydrodynamics.inertia_force_coefficient(model.hydro.added_mass_coefficient,
+                                                      model.sea.water_density, t.outer_diameter)
+        mesh = structure.mesh
+        q = hydrodynamics.load_amplitudes(loads, 0.0, mesh.element_length, mesh.n_elements, drag, ci,
+                                          t.depth, t.water_depth, share=TUBE_SHARE)
+        rows = structure.tube_rows()
+        keep = rows >= 0
+        self.rows = rows[keep]
+        self.matrix = np.hstack([q.real[keep], -q.imag[keep]])  # real form [Re Q, -Im Q]
+
+    def at(self, times) -> np.ndarray:
+        """Load vectors (n, len(times)), N, at the given times (s from the start of the waves)."""
+        times = np.atleast_1d(np.asarray(times, dtype=float))
+        out = np.zeros((self.n, times.size))
+        if self.active:
+            arg = np.outer(self.field.omega, times)
+            basis = np.vstack([np.cos(arg), np.sin(arg)]) * self.field.ramp(times)[None, :]
+            out[self.rows] = self.matrix @ basis
+        return out
+
+
+@dataclass
+class StructureState:
+    u: np.ndarray
+    v: np.ndarray
+    a: np.ndarray
+
+    @classmethod
+    def rest(cls, n):
+        return cls(np.zeros(n), np.zeros(n), np.zeros(n))
+
+
+@dataclass
+class PreRun:
+    state: StructureState
+    drag: np.ndarray                 # b per tube element, N s/m^2
+    iterations: int
+    drag_change: float               # last relative change of b
+    history: list = field(default_factory=list)
+
+
+def _matrices(structure: Structure, drag: np.ndarray | None):
+    c = structure.damping
+    if drag is not None and structure.mesh is not None:
+        c = c + structure.drag_matrix(drag)
+    return structure.stiffness, c.tocsr(), (structure.mass + structure.added_mass).tocsr()
+
+
+def integrate_structure(structure, drag, load: WaveLoad, state: StructureState, t0: float,
+                        dt: float, n_steps: int, observe=None, stats=None, stats_from: float = np.inf):
+    """March the structure alone (no vehicle) n_steps from time t0 (s since the waves started).
+
+    ``observe(step, state)`` is called after each step; ``stats`` accumulates the relative
+    velocity moments per tube element for steps at t >= ``stats_from``.
+    """
+    k, c, m = _matrices(structure, drag)
+    nm = Newmark(dt)
+    solver = BandedCholesky(nm.effective(k, c, m))
+    u, v, a = state.u.copy(), state.v.copy(), state.a.copy()
+    for start in range(0, n_steps, CHUNK):
+        steps = np.arange(start + 1, min(start + CHUNK, n_steps) + 1)
+        times = t0 + steps * dt
+        forces = load.at(times)
+        for j, step in enumerate(steps):
+            hm, hc = nm.history(u, v, a)
+            u1 = solver.solve(forces[:, j] + m @ hm + c @ hc)
+            v, a = nm.update(u, v, a, u1)
+            u = u1
+            if stats is not None and times[j] >= stats_from:
+                stats.add(times[j], v)
+            if observe is not None:
+                observe(step, u, v, a)
+        if not np.all(np.isfinite(u)):
+            raise NumericalError(f"structure response became non-finite at t = {times[-1]:.3f} s")
+    return StructureState(u, v, a)
+
+
+class RelativeVelocityStats:
+    """Running mean and variance of u - dw/dt at tube element midpoints (for Eq. 4)."""
+
+    def __init__(self, model: Model, structure: Structure, loads: waves.WaveField):
+        mesh = structure.mesh
+        t = model.tunnel
+        self.field = loads
+        amp = hydrodynamics.element_velocity_amplitudes(loads, mesh.midpoints, t.depth, t.water_depth)
+        self.matrix = np.hstack([amp.real, -amp.imag])
+        self.velocity = structure.tube_operator(mesh.midpoints)
+        self.count = 0
+        self.total = np.zeros(mesh.n_elements)
+        self.total_sq = np.zeros(mesh.n_elements)
+
+    def add(self, time, v):
+        arg = self.field.omega * time
+        basis = np.concatenate([np.cos(arg), np.sin(arg)]) * self.field.ramp(time)
+        rel = self.matrix @ basis - self.velocity @ v
+        self.count += 1
+        self.total += rel
+        self.total_sq += rel * rel
+
+    def std(self):
+        mean = self.total / self.count
+        return np.sqrt(np.maximum(self.total_sq / self.count - mean**2, 0.0))
+
+
+def pre_run(model: Model, structure: Structure, exc: Excitation, log=None) -> PreRun:
+    """Waves on the tube and track alone, with the drag linearisation iterated (Eq. 4)."""
+    n = structure.n
+    t = model.tunnel
+    n_el = structure.mesh.n_elements if structure.mesh else 0
+    dt = model.numerics.pre_run_time_step
+    n_steps = int(round(model.run.pre_run / dt))
+    if structure.mesh is None or exc.loads.size == 0 or n_steps == 0:
+        return PreRun(StructureState.rest(n), np.zeros(n_el), 0, 0.0)
+    cd, rho, d = model.hydro.drag_coefficient, model.sea.water_density, t.outer_diameter
+    sigma_u = hydrodynamics.velocity_std(exc.loads, t.depth, t.water_depth)
+    drag = np.full(n_el, float(hydrodynamics.linearised_drag(cd, rho, d, sigma_u)))
+    history = []
+    change = 0.0
+    for iteration in range(1, model.hydro.drag_max_iterations + 1):
+        load = WaveLoad(model, structure, exc.loads, drag)
+        stats = RelativeVelocityStats(model, structure, exc.loads) if cd > 0 else None
+        state = integrate_structure(structure, drag, load, StructureState.rest(n), 0.0, dt, n_steps,
+                                    stats=stats, stats_from=0.5 * model.run.pre_run)
+        if cd == 0:
+            return PreRun(state, drag, iteration, 0.0, history)
+        new = hydrodynamics.linearised_drag(cd, rho, d, stats.std())
+        change = float(np.max(np.abs(new - drag)) / max(np.max(np.abs(new)), 1e-300))
+        history.append(change)
+        if log:
+            log(f"pre-run {iteration}: drag b mean {new.mean():.4g} N s/m2, change {change:.2e}")
+        if change < model.hydro.drag_tolerance:
+            return PreRun(state, drag, iteration, change, history)
+        drag = new
+    return PreRun(state, drag, model.hydro.drag_max_iterations, change, history)
+
+
+@dataclass
+class Passage:
+    """Recorded results of a vehicle passage (output rate) and the step-rate maxima."""
+
+    time: np.ndarray
+    carbody_displacement: np.ndarray
+    carbody_acceleration: np.ndarray
+    sft_displacement: np.ndarray
+    wheelset_displacement: np.ndarray
+    wheel_rail_force: np.ndarray
+    max_carbody_displacement: float
+    max_carbody_acceleration: float
+    max_sft_displacement: np.ndarray
+    max_wheel_rail_force: np.ndarray
+    min_wheel_rail_force: np.ndarray
+    contact_loss_duration: np.ndarray
+    contact_loss_events: np.ndarray
+    contact_iterations_max: int
+    static_wheel_load: float
+    steps: int
+
+
+def _output_stride(dt: float, rate: float) -> int:
+    return max(1, int(round(1.0 / (rate * dt))))
+
+
+def passage(model: Model, structure: Structure, exc: Excitation, pre: PreRun, log=None) -> Passage:
+    """The vehicle's passage from entry to exit with Hertz contact (Eqs. 17, 19, 20)."""
+    num = model.numerics
+    dt = num.time_step
+    speed = model.run.speed
+    vm = vehicle.vehicle_matrices(model.vehicle, model.sea.gravity)
+    g_hertz = model.contact.hertz_constant
+    offsets = vm.wheel_offsets - vm.wheel_offsets[0]       # first wheelset at x = 0
+    duration = (model.tunnel.length + model.vehicle.wheelbase_span) / speed
+    n_steps = int(np.ceil(duration / dt - 1e-9))
+    stride = _output_stride(dt, model.output.rate)
+    t_waves0 = model.run.pre_run
+
+    k, c, m = _matrices(structure, pre.drag)
+    nm = Newmark(dt)
+    solver = BandedCholesky(nm.effective(k, c, m))
+    load = WaveLoad(model, structure, exc.loads, pre.drag)
+    points = np.asarray(model.run.points)
+    tube_op = structure.tube_operator(points)
+
+    # static equilibrium at entry: the wheel loads follow from statics alone
+    p_static = vm.static_wheel_load
+    dofs, w = structure.rail_interpolation(offsets)
+    static_solver = BandedCholesky(structure.stiffness)
+    unit = np.zeros((structure.n, 4))
+    for i in range(4):
+        np.add.at(unit[:, i], dofs[i], w[i])
+    u = pre.state.u - static_solver.solve(unit) @ np.full(4, p_static)
+    v, a = pre.state.v.copy(), pre.state.a.copy()
+    rail0 = np.einsum("ij,ij->i", w, u[dofs])
+    delta0 = contact.static_indentation(p_static, g_hertz)
+    q = vehicle.static_state(vm, rail0 + exc.profile(offsets) - delta0)
+    qd, qdd = np.zeros(vehicle.N_DOF), np.zeros(vehicle.N_DOF)
+    carbody0 = q[vehicle.CARBODY_BOUNCE]
+    av_inv = np.linalg.inv(nm.effective(vm.stiffness, vm.damping, vm.mass))
+    hq = av_inv[:, vehicle.WHEEL_DOFS]                     # wheel forces -> vehicle displacements
+    h = hq[vehicle.WHEEL_DOFS]                              # wheel compliance, m/N
+    force = np.full(4, p_static)
+
+    n_out = n_steps // stride + 1
+    rec_t = np.zeros(n_out)
+    rec_zc = np.zeros(n_out)
+    rec_ac = np.zeros(n_out)
+    rec_sft = np.zeros((n_out, points.size))
+    rec_zw = np.zeros((n_out, 4))
+    rec_p = np.zeros((n_out, 4))
+
+    def record(slot, time):
+        rec_t[slot] = time
+        rec_zc[slot] = q[vehicle.CARBODY_BOUNCE] - carbody0
+        rec_ac[slot] = qdd[vehicle.CARBODY_BOUNCE]
+        rec_sft[slot] = tube_op @ u
+        rec_zw[slot] = q[vehicle.WHEEL_DOFS]
+        rec_p[slot] = force
+
+    record(0, 0.0)
+    max_zc = 0.0
+    max_ac = 0.0
+    max_sft = np.abs(tube_op @ u)
+    p_max = force.copy()
+    p_min = force.copy()
+    loss_steps = np.zeros(4, dtype=int)
+    loss_events = np.zeros(4, dtype=int)
+    in_contact = np.ones(4, dtype=bool)
+    worst_iterations = 0
+    tol = num.contact_tolerance
+    rhs = np.zeros((structure.n, 5))
+    eye = np.eye(4)
+    started = clock.perf_counter()
+
+    wave_step = num.wave_load_time_step
+    for start in range(0, n_steps, CHUNK * 16):
+        steps = np.arange(start + 1, min(start + CHUNK * 16, n_steps) + 1)
+        times = steps * dt
+        # wave loads on their own grid, linear in between
+        grid = np.arange(np.floor(times[0] / wave_step) * wave_step, times[-1] + 2 * wave_step, wave_step)
+        grid_loads = load.at(t_waves0 + grid)
+        for j, step in enumerate(steps):
+            t1 = times[j]
+            s = (t1 - grid[0]) / wave_step
+            i0 = min(int(s), grid.size - 2)
+            f = s - i0
+            x_w = offsets + speed * t1
+            dofs, w = structure.rail_interpolation(x_w)
+            hm, hc = nm.history(u, v, a)
+            rhs[:, 0] = (1.0 - f) * grid_loads[:, i0] + f * grid_loads[:, i0 + 1] + m @ hm + c @ hc
+            rhs[:, 1:] = 0.0
+            for i in range(4):
+                rhs[dofs[i], 1 + i] += w[i]
+            sol = solver.solve(rhs)
+            u0, influence = sol[:, 0], sol[:, 1:]
+            y0 = np.einsum("ij,ij->i", w, u0[dofs])
+            g_rail = np.einsum("ik,ikj->ij", w, influence[dofs])   # rail compliance at the wheels
+            hmv, hcv = nm.history(q, qd, qdd)
+            q0 = av_inv @ (vm.gravity_load + vm.mass @ hmv + vm.damping @ hcv)
+            gap = y0 + exc.profile(x_w) - q0[vehicle.WHEEL_DOFS]
+            compliance = g_rail + h
+            p = force.copy()
+            for iteration in range(1, num.contact_max_iterations + 1):
+                delta = gap - compliance @ p
+                residual = p - contact.hertz_force(delta, g_hertz)
+                jac = eye + contact.hertz_stiffness(delta, g_hertz)[:, None] * compliance
+                dp = -np.linalg.solve(jac, residual)
+                p = p + dp
+                change = max(np.max(np.abs(influence @ dp)), np.max(np.abs(hq @ dp)))
+                if change < tol:
+                    break
+            else:
+                raise ContactConvergenceError(
+                    f"contact iteration did not reach {tol:g} m in {num.contact_max_iterations} "
+                    f"iterations at t = {t1:.5f} s (last change {change:.3g} m)")
+            worst_iterations = max(worst_iterations, iteration)
+            p = contact.hertz_force(gap - compliance @ p, g_hertz)
+            u1 = u0 - influence @ p
+            q1 = q0 + hq @ p
+            v, a = nm.update(u, v, a, u1)
+            u = u1
+            qd, qdd = nm.update(q, qd, qdd, q1)
+            q = q1
+            force = p
+            max_zc = max(max_zc, abs(q[vehicle.CARBODY_BOUNCE] - carbody0))
+            max_ac = max(max_ac, abs(qdd[vehicle.CARBODY_BOUNCE]))
+            np.maximum(max_sft, np.abs(tube_op @ u), out=max_sft)
+            np.maximum(p_max, p, out=p_max)
+            np.minimum(p_min, p, out=p_min)
+            lost = p <= 0.0
+            loss_steps += lost
+            loss_events += lost & in_contact
+            in_contact = ~lost
+            if step % stride == 0:
+                record(step // stride, t1)
+        if not (np.all(np.isfinite(u)) and np.all(np.isfinite(q))):
+            raise NumericalError(f"response became non-finite at t = {times[-1]:.4f} s")
+        if log:
+            elapsed = clock.perf_counter() - started
+            log(f"passage t = {times[-1]:.2f} / {duration:.2f} s ({elapsed:.0f} s elapsed)")
+    n_rec = n_steps // stride + 1
+    return Passage(
+        time=rec_t[:n_rec], carbody_displacement=rec_zc[:n_rec], carbody_acceleration=rec_ac[:n_rec],
+        sft_displacement=rec_sft[:n_rec], wheelset_displacement=rec_zw[:n_rec], wheel_rail_force=rec_p[:n_rec],
+        max_carbody_displacement=max_zc, max_carbody_acceleration=max_ac, max_sft_displacement=max_sft,
+        max_wheel_rail_force=p_max, min_wheel_rail_force=p_min,
+        contact_loss_duration=loss_steps * dt, contact_loss_events=loss_events,
+        contact_iterations_max=worst_iterations, static_wheel_load=p_static, steps=n_steps,
+    )
+
+
+@dataclass
+class TubeHistory:
+    time: np.ndarray
+    sft_displacement: np.ndarray
+    max_sft_displacement: np.ndarray
+
+
+def no_train(model: Model, structure: Structure, exc: Excitation, pre: PreRun) -> TubeHistory:
+    """Tube and track under waves for ``run.duration`` after the pre-run, no vehicle."""
+    dt = model.numerics.no_train_time_step
+    n_steps = int(round(model.run.duration / dt))
+    stride = _output_stride(dt, model.output.rate)
+    op = structure.tube_operator(np.asarray(model.run.points))
+    load = WaveLoad(model, structure, exc.loads, pre.drag)
+    n_rec = n_steps // stride + 1
+    rec = np.zeros((n_rec, op.shape[0]))
+    rec[0] = op @ pre.state.u
+    peak = np.abs(rec[0]).copy()
+
+    def observe(step, u, v, a):
+        y = op @ u
+        np.maximum(peak, np.abs(y), out=peak)
+        if step % stride == 0:
+            rec[step // stride] = y
+
+    integrate_structure(structure, pre.drag, load, pre.state, model.run.pre_run, dt, n_steps, observe=observe)
+    return TubeHistory(np.arange(n_rec) * stride * dt, rec, peak)
+
+
+def modes(model: Model, count: int, wet: bool):
+    """Natural frequencies (Hz) and tube mode shapes (at the tube nodes) of the track-tube structure."""
+    from .tunnel import natural_frequencies
+
+    structure = build(model)
+    m = structure.mass + (structure.added_mass if wet else 0)
+    freqs, vecs = natural_frequencies(structure.stiffness, m, count)
+    x = structure.mesh.nodes
+    shapes = (structure.tube_operator(x) @ vecs).T
+    scale = shapes[np.arange(shapes.shape[0]), np.argmax(np.abs(shapes), axis=1)]
+    return freqs, x, shapes / scale[:, None], structure
+

@@ -1,0 +1,168 @@
+"""Sea states: the JONSWAP spectrum, random-phase realisations and linear (Airy) kinematics.
+
+The paper's Eqs. 8-11 are garbled (alpha there depends on Hs/g); the standard form of
+DNV-RP-C205 is used instead, scaled numerically so that 4 sqrt(m0) = Hs exactly.
+Frequencies are in Hz, spectra in m^2/Hz (one-sided), unless a name says otherwise.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+from scipy import integrate
+
+from .params import Sea
+
+
+def pierson_moskowitz(f, hs: float, tp: float):
+    """Pierson-Moskowitz spectrum S(f), m^2/Hz, for Hs (m) and Tp (s); integrates to Hs^2/16."""
+    f = np.asarray(f, dtype=float)
+    fp = 1.0 / tp
+    with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
+        s = 5.0 / 16.0 * hs**2 * fp**4 * f**-5.0 * np.exp(-1.25 * (fp / f) ** 4)
+    return np.where(f > 0, s, 0.0)
+
+
+def _peak_shape(f, fp, gamma, sigma_below, sigma_above):
+    sigma = np.where(f <= fp, sigma_below, sigma_above)
+    return gamma ** np.exp(-((f - fp) ** 2) / (2.0 * sigma**2 * fp**2))
+
+
+@lru_cache(maxsize=64)
+def _jonswap_scale(gamma: float, sigma_below: float, sigma_above: float) -> float:
+    """Factor making the peak-enhanced PM shape integrate to Hs^2/16 (in units fp = 1, Hs = 1)."""
+    def shape(f):
+        return pierson_moskowitz(f, 1.0, 1.0) * _peak_shape(f, 1.0, gamma, sigma_below, sigma_above)
+
+    pieces = [(0.0, 0.5), (0.5, 1.0), (1.0, 2.0), (2.0, 10.0), (10.0, np.inf)]
+    m0 = sum(integrate.quad(shape, a, b, limit=200, epsabs=0, epsrel=1e-12)[0] for a, b in pieces)
+    return (1.0 / 16.0) / m0
+
+
+def jonswap(f, hs: float, tp: float, gamma: float = 3.3, sigma_below: float = 0.07,
+            sigma_above: float = 0.09):
+    """JONSWAP spectrum S(f), m^2/Hz (one-sided), with f in Hz, Hs in m, Tp in s.
+
+    DNV-RP-C205 form: PM(f) * gamma**r, r = exp(-(f - fp)^2 / (2 sigma^2 fp^2)), scaled so that
+    its zeroth moment is exactly Hs^2/16.
+    """
+    f = np.asarray(f, dtype=float)
+    fp = 1.0 / tp
+    scale = _jonswap_scale(float(gamma), float(sigma_below), float(sigma_above))
+    return scale * pierson_moskowitz(f, hs, tp) * _peak_shape(f, fp, gamma, sigma_below, sigma_above)
+
+
+def wavenumber(omega, water_depth: float, gravity: float = 9.81):
+    """Wavenumber k (rad/m) solving the finite-depth dispersion relation w^2 = g k tanh(k h)."""
+    omega = np.atleast_1d(np.asarray(omega, dtype=float))
+    k = omega**2 / gravity  # deep-water start; the iteration converges from above
+    k = np.maximum(k, omega / np.sqrt(gravity * water_depth))
+    for _ in range(100):
+        th = np.tanh(k * water_depth)
+        f = gravity * k * th - omega**2
+        df = gravity * th + gravity * k * water_depth * (1.0 - th**2)
+        step = f / df
+        k = k - step
+        if np.all(np.abs(step) <= 1e-14 * np.maximum(k, 1e-30)):
+            break
+    return k
+
+
+def vertical_transfer(k, depth: float, water_depth: float):
+    """Ratio of vertical particle motion at ``depth`` below still water to that at the surface.
+
+    Linear Airy theory (paper Eq. 12): sinh(k (h - d)) / sinh(k h), evaluated stably; tends to
+    exp(-k d) in deep water (paper Eq. 13).
+    """
+    k = np.asarray(k, dtype=float)
+    h, d = water_depth, depth
+    # sinh(a)/sinh(b) = exp(a - b) (1 - exp(-2a)) / (1 - exp(-2b)) for a, b > 0
+    return np.exp(-k * d) * -np.expm1(-2.0 * k * (h - d)) / -np.expm1(-2.0 * k * h)
+
+
+@dataclass(frozen=True)
+class WaveField:
+    """A sum of linear wave components: eta(x, t) = sum a cos(w t - kappa x + phi).
+
+    ``kappa = k cos(heading)`` is the wavenumber along the tunnel axis (paper Fig. 4).
+    """
+
+    omega: np.ndarray      # rad/s
+    amplitude: np.ndarray  # m
+    phase: np.ndarray      # rad
+    k: np.ndarray          # rad/m
+    kappa: np.ndarray      # rad/m, along the tunnel
+    ramp_time: float       # s
+
+    @property
+    def size(self) -> int:
+        return self.omega.size
+
+    def ramp(self, t):
+        """Half-cosine fade-in of the wave field over ``ramp_time``, dimensionless."""
+        t = np.asarray(t, dtype=float)
+        if self.ramp_time <= 0:
+            return np.ones_like(t)
+        s = np.clip(t / self.ramp_time, 0.0, 1.0)
+        return 0.5 * (1.0 - np.cos(np.pi * s))
+
+    def elevation(self, t, x: float = 0.0, ramp: bool = False):
+        """Surface elevation eta (m) at times t (s) and position x (m) along the tunnel."""
+        t = np.atleast_1d(np.asarray(t, dtype=float))
+        eta = np.zeros_like(t)
+        for start in range(0, t.size, 4096):
+            tt = t[start:start + 4096]
+            arg = np.outer(tt, self.omega) - self.kappa * x + self.phase
+            eta[start:start + 4096] = np.cos(arg) @ self.amplitude
+        return eta * self.ramp(t) if ramp else eta
+
+    def complex_velocity(self, depth: float, water_depth: float):
+        """Complex amplitude of vertical particle velocity per component at the tunnel axis.
+
+        u(x, t) = Re[U e^{i(w t - kappa x)}] with U = i w a T e^{i phi}, m/s.
+        """
+        transfer = vertical_transfer(self.k, depth, water_depth)
+        return 1j * self.omega * self.amplitude * transfer * np.exp(1j * self.phase)
+
+
+def frequency_grid(sea: Sea) -> np.ndarray:
+    """The fixed component frequencies (Hz): multiples of 1/repeat_period inside the band."""
+    df = 1.0 / sea.repeat_period
+    first = int(np.ceil(sea.frequency_min / df - 1e-9))
+    last = int(np.floor(sea.frequency_max / df + 1e-9))
+    return np.arange(first, last + 1) * df
+
+
+def realise(sea: Sea, rng: np.random.Generator, water_depth: float) -> WaveField:
+    """One random-phase realisation of ``sea`` (phases from ``rng``, amplitudes deterministic).
+
+    Every case with the same seed and frequency grid draws the same phases, whatever its
+    heading, depth or sea state, so comparisons between cases are paired.
+    """
+    f = frequency_grid(sea)
+    phase = rng.uniform(0.0, 2.0 * np.pi, size=f.size)
+    omega = 2.0 * np.pi * f
+    if sea.kind == "jonswap":
+        df = 1.0 / sea.repeat_period
+        amplitude = np.sqrt(2.0 * jonswap(f, sea.height, sea.period, sea.gamma, sea.sigma_below,
+                                          sea.sigma_above) * df)
+    elif sea.kind == "regular":
+        omega = np.array([2.0 * np.pi / sea.period])
+        amplitude = np.array([sea.height / 2.0])
+        phase = np.zeros(1)
+    else:
+        omega, amplitude, phase = np.zeros(0), np.zeros(0), np.zeros(0)
+    k = wavenumber(omega, water_depth, sea.gravity) if omega.size else np.zeros(0)
+    return WaveField(omega=omega, amplitude=amplitude, phase=phase, k=k,
+                     kappa=k * np.cos(sea.heading), ramp_time=sea.ramp_time)
+
+
+def welch_psd(signal, sample_rate: float, segment_seconds: float | None = None):
+    """One-sided PSD estimate (m^2/Hz) of a record by Welch's method, Hann windows, 50 % overlap."""
+    from scipy.signal import welch
+
+    n = signal.size
+    nperseg = n if segment_seconds is None else min(n, int(round(segment_seconds * sample_rate)))
+    return welch(signal, fs=sample_rate, window="hann", nperseg=nperseg, detrend="constant")
