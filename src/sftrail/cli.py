@@ -81,47 +81,50 @@ def parser() -> Parser:
     return top
 
 
-def _assign(cfg, key, raw, option):
+def _assign(cfg, key, raw, option, given=None):
     try:
         set_value(cfg, f"{key}={raw}")
     except ConfigError as exc:
         raise ConfigError(option, raw, exc.allowed) from None
+    if given is not None:
+        given[key] = (option, raw)
 
 
-def _sea_options(cfg, args):
+def _sea_options(cfg, args, given):
     if getattr(args, "sea", None) is not None:
-        _assign(cfg, "sea.state", args.sea, "--sea")
+        _assign(cfg, "sea.state", args.sea, "--sea", given)
     state = cfg["sea"]["state"]
     for option, raw, key_jonswap, key_regular in (
-        ("--wave-height", args.wave_height, "significant_wave_height", "wave_height"),
-        ("--wave-period", args.wave_period, "peak_period", "wave_period"),
+        ("--wave-height", getattr(args, "wave_height", None), "significant_wave_height", "wave_height"),
+        ("--wave-period", getattr(args, "wave_period", None), "peak_period", "wave_period"),
     ):
         if raw is None:
             continue
         if state == "regular":
-            _assign(cfg, f"sea.regular.{key_regular}", raw, option)
+            _assign(cfg, f"sea.regular.{key_regular}", raw, option, given)
         elif state in cfg["sea"]["states"]:
-            _assign(cfg, f"sea.states.{state}.{key_jonswap}", raw, option)
+            _assign(cfg, f"sea.states.{state}.{key_jonswap}", raw, option, given)
         else:
             raise ConfigError(option, raw, f"does not apply to sea state {state!r}")
-    if args.seed is not None:
-        _assign(cfg, "run.seed", args.seed, "--seed")
+    if getattr(args, "seed", None) is not None:
+        _assign(cfg, "run.seed", args.seed, "--seed", given)
 
 
 def resolve(args) -> Model:
     """Configuration from the file, the --set overrides, then the named options."""
     cfg = load_config(args.config, args.set)
-    _sea_options(cfg, args)
+    given = {}  # configuration key -> (option, raw text), to name the option in errors
+    _sea_options(cfg, args, given)
     if args.command == "simulate":
         for name, key in SIMULATE_KEYS.items():
             raw = getattr(args, name)
             if raw is not None:
-                _assign(cfg, key, raw, "--" + name.replace("_", "-"))
+                _assign(cfg, key, raw, "--" + name.replace("_", "-"), given)
         if args.mooring_spacing is not None:
             _assign(cfg, "tunnel.mooring_spacing", "null" if args.mooring_spacing.lower() == "none"
-                    else args.mooring_spacing, "--mooring-spacing")
+                    else args.mooring_spacing, "--mooring-spacing", given)
         if args.irregularity is not None:
-            _assign(cfg, "irregularity.spectrum", args.irregularity, "--irregularity")
+            _assign(cfg, "irregularity.spectrum", args.irregularity, "--irregularity", given)
         if args.points is not None:
             try:
                 cfg["run"]["points"] = [float(p) for p in args.points.split(",") if p.strip()]
@@ -134,13 +137,19 @@ def resolve(args) -> Model:
     elif args.command == "modes":
         if args.mooring_spacing.lower() == "none":
             raise ConfigError("--mooring-spacing", args.mooring_spacing, "modes need a tunnel: give a spacing in m")
-        _assign(cfg, "tunnel.mooring_spacing", args.mooring_spacing, "--mooring-spacing")
+        _assign(cfg, "tunnel.mooring_spacing", args.mooring_spacing, "--mooring-spacing", given)
         if args.length is not None:
-            _assign(cfg, "tunnel.length", args.length, "--length")
+            _assign(cfg, "tunnel.length", args.length, "--length", given)
     elif args.command == "waves":
         if args.duration is not None:
-            _assign(cfg, "run.duration", args.duration, "--duration")
-    model = Model.from_config(cfg)
+            _assign(cfg, "run.duration", args.duration, "--duration", given)
+    try:
+        model = Model.from_config(cfg)
+    except ConfigError as exc:
+        if exc.parameter in given:
+            option, raw = given[exc.parameter]
+            raise ConfigError(f"{option} ({exc.parameter})", raw, exc.allowed) from None
+        raise
     if args.command == "waves" and model.sea.kind == "calm":
         raise ConfigError("--sea", "calm", "has no waves to record; use operational, rough or regular")
     return model

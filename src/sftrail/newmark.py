@@ -60,18 +60,20 @@ class Newmark:
 
 
 def integrate_linear(m, c, k, force, u0, v0, dt: float, n_steps: int):
-    """Displacements of a small dense linear system M u'' + C u' + K u = force(t), n_steps steps."""
+    """Displacements and velocities (each (n_steps + 1, n)) of a small dense linear system
+    M u'' + C u' + K u = force(t), marched n_steps steps from u0, v0."""
     m, c, k = (np.atleast_2d(np.asarray(x, dtype=float)) for x in (m, c, k))
     nm = Newmark(dt)
     u = np.atleast_1d(np.asarray(u0, dtype=float))
     v = np.atleast_1d(np.asarray(v0, dtype=float))
     a = np.linalg.solve(m, np.atleast_1d(force(0.0)) - c @ v - k @ u)
     inverse = np.linalg.inv(nm.effective(k, c, m))
-    out = [u.copy()]
+    us, vs = [u.copy()], [v.copy()]
     for n in range(1, n_steps + 1):
         hm, hc = nm.history(u, v, a)
         u1 = inverse @ (np.atleast_1d(force(n * dt)) + m @ hm + c @ hc)
         v, a = nm.update(u, v, a, u1)
         u = u1
-        out.append(u.copy())
-    return np.array(out)
+        us.append(u.copy())
+        vs.append(v.copy())
+    return np.array(us), np.array(vs)

@@ -1,0 +1,108 @@
+"""The command-line contract: variables, units, attributes, bad input, no partial files."""
+
+import numpy as np
+import pytest
+import xarray as xr
+
+import sftrail
+
+from conftest import quick_args, run_cli
+
+RUN_VARIABLES = {
+    "carbody_displacement": ("time",), "carbody_acceleration": ("time",),
+    "sft_displacement": ("time", "x"), "wheelset_displacement": ("time", "wheelset"),
+    "wheel_rail_force": ("time", "wheelset"), "max_carbody_displacement": (),
+    "max_carbody_acceleration": (), "max_sft_displacement": ("x",),
+}
+
+
+def test_run_file_contract(quick_run):
+    ds = quick_run
+    for name, dims in RUN_VARIABLES.items():
+        assert ds[name].dims == dims, name
+        assert ds[name].attrs["units"] and ds[name].attrs["long_name"], name
+    assert ds.time.attrs["units"] == "s" and ds.x.attrs["units"] == "m"
+    assert list(ds.wheelset.values) == [1, 2, 3, 4]
+    assert ds.time.values[0] == 0.0
+    # output at the configured rate (200 Hz)
+    assert np.diff(ds.time.values) == pytest.approx(1 / 200.0)
+    assert ds.attrs["sftrail_version"] == sftrail.__version__
+    assert ds.attrs["seed"] == 0
+    assert "param.tunnel.mooring_spacing" in ds.attrs and len(ds.attrs["config_sha256"]) == 64
+    # carbody displacement starts from its entry position; the maxima are at least the sampled ones
+    assert ds.carbody_displacement.values[0] == 0.0
+    assert float(ds.max_carbody_displacement) >= float(np.abs(ds.carbody_displacement).max()) * (1 - 1e-6)
+    assert np.all(ds.max_sft_displacement.values >= np.abs(ds.sft_displacement).max("time").values * (1 - 1e-6))
+    # the passage lasts from first wheelset in to last wheelset out
+    assert ds.time.values[-1] == pytest.approx((120 + 20) / (200 / 3.6), abs=0.01)
+    # wheel loads oscillate about the static load
+    assert float(ds.wheel_rail_force.mean()) == pytest.approx(float(ds.static_wheel_load), rel=0.05)
+
+
+def test_default_observation_points(quick_run):
+    # every 48 m inside the tube, plus 800 m where the tube reaches it
+    assert list(quick_run.x.values) == [48.0, 96.0]
+
+
+def test_waves_command(tmp_path):
+    out = tmp_path / "w.nc"
+    run_cli("waves", "-o", str(out), "--sea", "rough", "--duration", "1024", "--seed", "3", "-q", check=True)
+    with xr.open_dataset(out) as ds:
+        assert ds.elevation.dims == ("time",) and ds.psd.dims == ("frequency",)
+        assert ds.psd_target.attrs["units"] == "m2 Hz-1"
+        hs = 4 * float(ds.elevation.std())
+        assert hs == pytest.approx(9.0, rel=0.01)
+
+
+def test_modes_command(tmp_path):
+    out = tmp_path / "m.nc"
+    run_cli("modes", "-o", str(out), "--mooring-spacing", "50", "--count", "4", "--length", "300", "-q",
+            "--set", "numerics.tunnel_element_length=2", "--set", "numerics.rail_element_length=0.6", check=True)
+    with xr.open_dataset(out) as ds:
+        assert ds.frequency.dims == ("mode",) and ds.shape.dims == ("mode", "x")
+        assert np.all(np.diff(ds.frequency.values) > 0)
+
+
+def test_python_module_and_version():
+    proc = run_cli("--version")
+    assert proc.returncode == 0 and sftrail.__version__ in proc.stdout
+
+
+BAD = [
+    (["--speed", "-5"], "--speed"),
+    (["--speed", "fast"], "--speed"),
+    (["--length", "0"], "--length"),
+    (["--mooring-spacing", "0"], "--mooring-spacing"),
+    (["--mooring-spacing", "500", "--length", "400"], "--mooring-spacing"),
+    (["--depth", "5"], "--depth"),
+    (["--heading", "190"], "--heading"),
+    (["--sea", "stormy"], "--sea"),
+    (["--irregularity", "french"], "--irregularity"),
+    (["--seed", "-1"], "--seed"),
+    (["--seed", "1.5"], "--seed"),
+    (["--set", "tunnel.colour=red"], "tunnel.colour"),
+    (["--set", "numerics.time_step=0"], "numerics.time_step"),
+    (["--set", "nonsense"], "--set"),
+    (["--points", "10,abc"], "--points"),
+    (["--points", "5000"], "run.points"),
+    (["--duration", "10"], "--duration"),
+]
+
+
+@pytest.mark.parametrize("args,named", BAD)
+def test_bad_input_is_one_line_exit_2_and_no_file(tmp_path, args, named):
+    out = tmp_path / "bad.nc"
+    proc = run_cli("simulate", "-o", str(out), *args)
+    assert proc.returncode == 2, proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and named in lines[0], proc.stderr
+    assert not out.exists()
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_failed_run_leaves_no_file(tmp_path):
+    """A run that fails numerically (contact cannot converge in one iteration) writes nothing."""
+    out = tmp_path / "fail.nc"
+    proc = run_cli("simulate", "-o", str(out), "-q", *quick_args(), "--set", "numerics.contact_max_iterations=1")
+    assert proc.returncode not in (0, 2)
+    assert list(tmp_path.iterdir()) == []
