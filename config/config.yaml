@@ -111,3 +111,81 @@ output:
   rate: 200.0                    # Hz, time series sampling (maxima use every solver step)
   wave_rate: 10.0                # Hz, `sftrail waves` elevation sampling
   compression_level: 4           # zlib level of the NetCDF variables
+
+# ------------------------------------------------------------------------------------------
+# The study run by the Snakemake workflow (ignored by `sftrail simulate`). Factor levels:
+# sea state name, heading (deg), speed (km/h), mooring spacing (m, or none = land track),
+# depth (m). Each set is the full product of its levels, times `seeds` seeds.
+study:
+  seeds: 12
+  sets:
+    headings:   # Figs. 7, 9, 10, 13-15
+      {sea: [operational], heading: [30, 60, 90], speed: [200], mooring_spacing: [25, 50, 100, 150], depth: [60]}
+    speeds:     # Figs. 8, 16-19
+      {sea: [operational], heading: [90], speed: [200, 240, 280, 320], mooring_spacing: [none, 25, 50, 100], depth: [60]}
+    rough:      # Figs. 20-22
+      {sea: [rough], heading: [90], speed: [200, 240, 280, 320], mooring_spacing: [25, 50, 100], depth: [60]}
+    depths:     # Figs. 23, 24
+      {sea: [rough], heading: [90], speed: [320], mooring_spacing: [100], depth: [40, 50, 60]}
+  factorial:    # `snakemake --cores 2 factorial`
+    {sea: [operational, rough], heading: [30, 60, 90], speed: [200, 240, 280, 320],
+     mooring_spacing: [none, 25, 50, 100, 150], depth: [40, 50, 60]}
+  modes:
+    mooring_spacing: [25, 50, 75, 100, 125, 150]
+    count: 10
+  waves:
+    sea: [operational, rough]
+    seed: 0
+    duration: 600.0
+  velocity:     # Fig. 5: vertical particle velocity along the tunnel
+    sea: operational
+    heading: [90, 30]
+    duration: 60.0
+    time_step: 0.25
+    spacing: 10.0
+  history_seeds: [0, 1, 2]   # samples drawn in the time-history figures 8-10
+  history_point: 800.0       # m, tunnel point of Fig. 10
+  # One entry per figure of the paper: where its data come from and how it is laid out.
+  # set: an aggregate above; x / panels / hue: factor names (or `x` = tunnel point);
+  # select: levels kept. Captions go into the report.
+  figures:
+    fig03: {kind: waves, caption: "Wave elevation record and its PSD against the JONSWAP target, operational and rough seas (paper Fig. 3)."}
+    fig05: {kind: velocity, caption: "Vertical particle velocity at the tube axis along the tunnel over time, beam sea and 30 deg heading (paper Fig. 5)."}
+    fig07: {kind: boxplot, set: headings, variable: max_carbody_displacement, x: mooring_spacing, panels: heading,
+            caption: "Maximum carbody displacement against mooring spacing, one panel per wave heading; operational sea, 200 km/h (paper Fig. 7)."}
+    fig08: {kind: history, variable: carbody_displacement, case: {sea: operational, heading: 90, speed: 200, depth: 60},
+            hue: mooring_spacing, levels: [none, 25, 100], seeds: 1,
+            caption: "Carbody displacement time history and spectrum on land and in the tunnel with 25 m and 100 m mooring spacing; beam sea, 200 km/h (paper Fig. 8)."}
+    fig09: {kind: history, variable: carbody_displacement, case: {sea: operational, heading: 90, speed: 200, depth: 60},
+            panels: mooring_spacing, levels: [100, 150],
+            caption: "Carbody displacement time histories and spectra of several seeds, 100 m and 150 m mooring spacing; beam sea, 200 km/h (paper Fig. 9)."}
+    fig10: {kind: history, variable: sft_displacement, case: {sea: operational, heading: 90, speed: 200, depth: 60},
+            panels: mooring_spacing, levels: [100, 150],
+            caption: "Tunnel displacement at the history point, time histories and spectra of several seeds, 100 m and 150 m mooring spacing (paper Fig. 10)."}
+    fig11: {kind: frequencies, caption: "Natural frequencies of the tunnel-track structure against mooring spacing, dry and with added mass (paper Fig. 11)."}
+    fig12: {kind: shapes, mooring_spacing: 150, count: 3, caption: "First three mode shapes of the tunnel, 150 m mooring spacing (paper Fig. 12)."}
+    fig13: {kind: boxplot, set: headings, variable: max_sft_displacement, x: x, panels: mooring_spacing, select: {heading: [30], mooring_spacing: [50, 150]},
+            caption: "Maximum tunnel displacement at the observation points, 30 deg heading, 50 m and 150 m mooring spacing (paper Fig. 13)."}
+    fig14: {kind: boxplot, set: headings, variable: max_sft_displacement, x: x, panels: mooring_spacing, select: {heading: [60], mooring_spacing: [50, 150]},
+            caption: "Maximum tunnel displacement at the observation points, 60 deg heading, 50 m and 150 m mooring spacing (paper Fig. 14)."}
+    fig15: {kind: boxplot, set: headings, variable: max_sft_displacement, x: x, panels: mooring_spacing, select: {heading: [90], mooring_spacing: [50, 150]},
+            caption: "Maximum tunnel displacement at the observation points, beam sea, 50 m and 150 m mooring spacing (paper Fig. 15)."}
+    fig16: {kind: boxplot, set: speeds, variable: max_carbody_displacement, x: speed, panels: mooring_spacing,
+            caption: "Maximum carbody displacement against speed: land track and 25, 50, 100 m mooring spacing; operational beam sea (paper Fig. 16)."}
+    fig17: {kind: boxplot, set: speeds, variable: max_carbody_acceleration, x: speed, panels: mooring_spacing, limit: 0.5,
+            caption: "Maximum carbody acceleration against speed, with the 0.5 m/s2 comfort limit; operational beam sea (paper Fig. 17)."}
+    fig18: {kind: dispersion, set: speeds, variable: max_carbody_displacement, x: speed, hue: mooring_spacing, select: {mooring_spacing: [none, 100]},
+            caption: "Standard deviation over seeds of the maximum carbody displacement against speed, land track and 100 m mooring spacing (paper Fig. 18)."}
+    fig19: {kind: boxplot, set: speeds, variable: max_sft_displacement, x: x, panels: speed, select: {mooring_spacing: [100], speed: [240, 280, 320]},
+            caption: "Maximum tunnel displacement at the observation points at 240, 280 and 320 km/h, 100 m mooring spacing; operational sea (paper Fig. 19)."}
+    fig20: {kind: boxplot, set: rough, variable: max_carbody_displacement, x: speed, panels: mooring_spacing,
+            caption: "Maximum carbody displacement against speed in the rough sea, 25, 50 and 100 m mooring spacing (paper Fig. 20)."}
+    fig21: {kind: boxplot, set: rough, variable: max_carbody_acceleration, x: speed, panels: mooring_spacing, limit: 0.5,
+            caption: "Maximum carbody acceleration against speed in the rough sea, with the 0.5 m/s2 comfort limit (paper Fig. 21)."}
+    fig22: {kind: boxplot, set: rough, variable: max_sft_displacement, x: x, panels: speed, select: {mooring_spacing: [100], speed: [240, 280, 320]},
+            caption: "Maximum tunnel displacement at the observation points in the rough sea, 100 m mooring spacing, 240-320 km/h (paper Fig. 22)."}
+    fig23: {kind: boxplot, set: depths, variable: max_sft_displacement, x: x, panels: depth, select: {depth: [50, 40]},
+            caption: "Maximum tunnel displacement at the observation points at 50 m and 40 m depth; rough sea, 100 m spacing, 320 km/h (paper Fig. 23)."}
+    fig24: {kind: boxplot, set: depths, variable: [max_carbody_displacement, max_carbody_acceleration], x: depth, panels: variable, limit: 0.5,
+            caption: "Maximum carbody displacement and acceleration against tunnel depth; rough sea, 100 m spacing, 320 km/h (paper Fig. 24)."}
+    schematic: {kind: schematic, caption: "The modelled system drawn from the configuration: tunnel, moorings, track and vehicle."}

@@ -8,7 +8,7 @@ import numpy as np
 import xarray as xr
 
 from . import io, solver, waves
-from .params import Model
+from .params import KMH, Model
 from .structure import build
 
 
@@ -63,6 +63,7 @@ def simulate(model: Model, log=None) -> xr.Dataset:
                                     "linearised drag coefficient b per metre of the whole tube (Eq. 4)")
     ds = xr.Dataset(data, coords=coords)
     ds.attrs.update(io.provenance(model, "simulate"))
+    ds.attrs.update(factors(model))
     alpha, beta, f1 = structure.rayleigh
     ds.attrs.update({
         "structure_dofs": structure.n,
@@ -75,6 +76,18 @@ def simulate(model: Model, log=None) -> xr.Dataset:
         **extra,
     })
     return ds
+
+
+def factors(model: Model) -> dict:
+    """The study factors of a run, in the units of the study (km/h, deg); land track: spacing inf."""
+    t = model.tunnel
+    return {
+        "factor_sea": model.sea.name,
+        "factor_heading_deg": float(np.round(np.degrees(model.sea.heading), 9)),
+        "factor_speed_kmh": float(np.round(model.run.speed / KMH, 9)),
+        "factor_mooring_spacing_m": float(t.mooring_spacing) if t.present else float("inf"),
+        "factor_depth_m": t.depth,
+    }
 
 
 def modes(model: Model, count: int, wet: bool) -> xr.Dataset:

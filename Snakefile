@@ -1,0 +1,20 @@
+# sftrail study: the paper's Monte Carlo study of a train through a submerged floating tunnel.
+#   snakemake --cores 2                  every figure of the paper (results/figures/)
+#   snakemake --cores 2 factorial        the full factorial of the study's factors
+#   snakemake --report results/report.html
+configfile: f"{workflow.basedir}/config/config.yaml"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/simulate.smk"
+include: "workflow/rules/modal.smk"
+include: "workflow/rules/aggregate.smk"
+include: "workflow/rules/figures.smk"
+
+
+# The default target lives here, not in an included file: Snakemake ignores a default target
+# declared in an included file (snakemake/snakemake#2773).
+rule all:
+    input:
+        [figure_path(name) for name in FIGURES],
+        expand("results/aggregate/{name}.nc", name=list(STUDY["sets"])),

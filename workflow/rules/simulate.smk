@@ -1,0 +1,64 @@
+"""One job per Monte Carlo simulation, plus the resolved model every job reads."""
+
+
+rule model_config:
+    output:
+        "results/config/model.yaml",
+    params:
+        model=MODEL,
+    log:
+        "results/logs/model_config.log",
+    benchmark:
+        "results/benchmarks/model_config.tsv"
+    script:
+        "../scripts/model_config.py"
+
+
+rule simulate:
+    input:
+        model=rules.model_config.output[0],
+    output:
+        RUN + ".nc",
+    log:
+        RUN.replace("results/runs", "results/logs/runs") + ".log",
+    benchmark:
+        RUN.replace("results/runs", "results/benchmarks/runs") + ".tsv"
+    shell:
+        "sftrail simulate -o {output:q} --config {input.model:q} --sea {wildcards.sea}"
+        " --heading {wildcards.heading} --speed {wildcards.speed}"
+        " --mooring-spacing {wildcards.mooring_spacing} --depth {wildcards.depth}"
+        " --seed {wildcards.seed} > {log:q} 2>&1"
+
+
+rule waves:
+    input:
+        model=rules.model_config.output[0],
+    output:
+        "results/waves/{sea}_seed{seed}.nc",
+    params:
+        duration=STUDY["waves"]["duration"],
+    log:
+        "results/logs/waves/{sea}_seed{seed}.log",
+    benchmark:
+        "results/benchmarks/waves/{sea}_seed{seed}.tsv"
+    shell:
+        "sftrail waves -o {output:q} --config {input.model:q} --sea {wildcards.sea} --seed {wildcards.seed}"
+        " --duration {params.duration} > {log:q} 2>&1"
+
+
+rule velocity:
+    input:
+        model=rules.model_config.output[0],
+    output:
+        "results/waves/velocity_{sea}_h{heading}.nc",
+    params:
+        duration=STUDY["velocity"]["duration"],
+        time_step=STUDY["velocity"]["time_step"],
+        spacing=STUDY["velocity"]["spacing"],
+        seed=STUDY["waves"]["seed"],
+    log:
+        "results/logs/waves/velocity_{sea}_h{heading}.log",
+    benchmark:
+        "results/benchmarks/waves/velocity_{sea}_h{heading}.tsv"
+    script:
+        "../scripts/velocity.py"

@@ -1,0 +1,91 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: >
+  sftrail workflow configuration. The model sections are checked here for structure and by
+  sftrail itself for every value; the study section is checked here in full.
+type: object
+additionalProperties: false
+required: [constants, sea, hydrodynamics, tunnel, vehicle, track, contact, irregularity, run, numerics, output, study]
+$defs:
+  levels_number:
+    type: array
+    minItems: 1
+    items: {type: number, exclusiveMinimum: 0}
+  factor_set:
+    type: object
+    additionalProperties: false
+    required: [sea, heading, speed, mooring_spacing, depth]
+    properties:
+      sea: {type: array, minItems: 1, items: {type: string}}
+      heading:
+        type: array
+        minItems: 1
+        items: {type: number, minimum: 0, maximum: 180}
+      speed: {$ref: "#/$defs/levels_number"}
+      mooring_spacing:
+        type: array
+        minItems: 1
+        items:
+          anyOf:
+            - {type: number, exclusiveMinimum: 0}
+            - {const: none}
+      depth: {$ref: "#/$defs/levels_number"}
+properties:
+  constants: {type: object}
+  sea: {type: object}
+  hydrodynamics: {type: object}
+  tunnel: {type: object}
+  vehicle: {type: object}
+  track: {type: object}
+  contact: {type: object}
+  irregularity: {type: object}
+  run: {type: object}
+  numerics: {type: object}
+  output: {type: object}
+  study:
+    type: object
+    additionalProperties: false
+    required: [seeds, sets, factorial, modes, waves, velocity, history_seeds, history_point, figures]
+    properties:
+      seeds: {type: integer, minimum: 1}
+      sets:
+        type: object
+        minProperties: 1
+        additionalProperties: {$ref: "#/$defs/factor_set"}
+      factorial: {$ref: "#/$defs/factor_set"}
+      modes:
+        type: object
+        additionalProperties: false
+        required: [mooring_spacing, count]
+        properties:
+          mooring_spacing: {$ref: "#/$defs/levels_number"}
+          count: {type: integer, minimum: 1}
+      waves:
+        type: object
+        additionalProperties: false
+        required: [sea, seed, duration]
+        properties:
+          sea: {type: array, minItems: 1, items: {type: string}}
+          seed: {type: integer, minimum: 0}
+          duration: {type: number, exclusiveMinimum: 0}
+      velocity:
+        type: object
+        additionalProperties: false
+        required: [sea, heading, duration, time_step, spacing]
+        properties:
+          sea: {type: string}
+          heading: {type: array, minItems: 1, items: {type: number, minimum: 0, maximum: 180}}
+          duration: {type: number, exclusiveMinimum: 0}
+          time_step: {type: number, exclusiveMinimum: 0}
+          spacing: {type: number, exclusiveMinimum: 0}
+      history_seeds: {type: array, minItems: 1, items: {type: integer, minimum: 0}}
+      history_point: {type: number, exclusiveMinimum: 0}
+      figures:
+        type: object
+        minProperties: 1
+        additionalProperties:
+          type: object
+          required: [kind, caption]
+          properties:
+            kind: {enum: [waves, velocity, boxplot, history, frequencies, shapes, dispersion, schematic]}
+            caption: {type: string}
+            set: {type: string}
