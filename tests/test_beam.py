@@ -52,3 +52,20 @@ def test_shape_functions_interpolate_cubic_exactly():
     nodal = np.array([w(0), dw(0), w(l), dw(l)])
     xi = np.linspace(0, 1, 7)
     np.testing.assert_allclose(beam.shape_functions(xi, l) @ nodal, w(xi * l), rtol=1e-13)
+
+
+def test_banded_solver_matches_lapack_and_dense():
+    import scipy.sparse as sp
+
+    from sftrail.banded import BandedCholesky
+
+    rng = np.random.default_rng(0)
+    n, kd = 300, 7
+    a = sp.diags([rng.uniform(-1, 1, n - k) for k in range(1, kd + 1)], list(range(1, kd + 1)), shape=(n, n))
+    a = (a + a.T + sp.identity(n) * (2 * kd + 2)).tocsr()  # diagonally dominant: SPD
+    b = rng.normal(size=(n, 5))
+    chol = BandedCholesky(a)
+    x = chol.solve(b)
+    np.testing.assert_allclose(x, np.linalg.solve(a.toarray(), b), rtol=1e-12, atol=1e-14)
+    np.testing.assert_allclose(x, chol.solve_lapack(b), rtol=1e-12, atol=1e-14)
+    np.testing.assert_allclose(chol.solve(b[:, 0]), x[:, 0], rtol=1e-14)

@@ -26,7 +26,8 @@ from . import contact, hydrodynamics, irregularity, vehicle, waves
 from .newmark import Newmark
 from .params import Model
 from .randomness import streams
-from .structure import TUBE_SHARE, BandedCholesky, Structure, build
+from .banded import BandedCholesky
+from .structure import TUBE_SHARE, Structure, build
 
 CHUNK = 256  # time steps of wave load evaluated at once
 

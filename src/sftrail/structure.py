@@ -16,7 +16,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg as sla
 import scipy.sparse as sp
 from scipy.sparse.csgraph import reverse_cuthill_mckee
 
@@ -153,17 +152,3 @@ def build(model: Model) -> Structure:
 def _shift(a, offset, size):
     a = sp.coo_matrix(a)
     return sp.csr_matrix((a.data, (a.row + offset, a.col + offset)), shape=(size, size))
-
-
-class BandedCholesky:
-    """Cholesky factor of a symmetric positive definite banded matrix; solves many RHS at once."""
-
-    def __init__(self, a: sp.spmatrix):
-        low = sp.tril(a, format="coo")
-        self.bandwidth = int((low.row - low.col).max()) if low.nnz else 0
-        ab = np.zeros((self.bandwidth + 1, a.shape[0]))
-        ab[low.row - low.col, low.col] = low.data
-        self.factor = sla.cholesky_banded(ab, lower=True, check_finite=False)
-
-    def solve(self, b):
-        return sla.cho_solve_banded((self.factor, True), b, check_finite=False)

@@ -11,7 +11,6 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
-from scipy import integrate
 
 from .params import Sea
 
@@ -35,6 +34,8 @@ def _jonswap_scale(gamma: float, sigma_below: float, sigma_above: float) -> floa
     """Factor making the peak-enhanced PM shape integrate to Hs^2/16 (in units fp = 1, Hs = 1)."""
     def shape(f):
         return pierson_moskowitz(f, 1.0, 1.0) * _peak_shape(f, 1.0, gamma, sigma_below, sigma_above)
+
+    from scipy import integrate  # imported here: only the first call of a process pays for it
 
     pieces = [(0.0, 0.5), (0.5, 1.0), (1.0, 2.0), (2.0, 10.0), (10.0, np.inf)]
     m0 = sum(integrate.quad(shape, a, b, limit=200, epsabs=0, epsrel=1e-12)[0] for a, b in pieces)

@@ -1,0 +1,131 @@
+"""The Snakemake study end to end: the quick study through the real Snakemake, in a copy of the
+workflow in a temporary directory; then reruns, incremental changes and invalid configs."""
+
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import xarray as xr
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+pytestmark = pytest.mark.workflow
+
+
+def snakemake(workdir, *args, check=True, extra=None):
+    """Snakemake on the quick study; ``extra`` (a dict) is one more config file over it."""
+    files = ["config/quick.yaml"]
+    if extra is not None:
+        (Path(workdir) / "extra.yaml").write_text(yaml.safe_dump(extra))
+        files.append("extra.yaml")
+    cmd = [sys.executable, "-m", "snakemake", "--cores", "2", "--configfile", *files, *args]
+    proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True)
+    if check and proc.returncode != 0:
+        raise AssertionError(f"{' '.join(cmd)} failed:\n{proc.stdout[-3000:]}\n{proc.stderr[-5000:]}")
+    return proc
+
+
+def planned(proc):
+    """Job counts of a dry run: {rule: count}; empty when there is nothing to do."""
+    text = proc.stdout + proc.stderr
+    if "Nothing to be done" in text:
+        return {}
+    table = text.split("Job stats:")[1].split("total")[0]
+    return {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)\s*$", table, re.M)}
+
+
+@pytest.fixture(scope="module")
+def study(tmp_path_factory):
+    work = tmp_path_factory.mktemp("study")
+    for item in ("Snakefile", "workflow", "config"):
+        src = ROOT / item
+        (shutil.copytree if src.is_dir() else shutil.copy)(src, work / item)
+    snakemake(work)
+    return work
+
+
+def test_every_figure_is_built(study):
+    figures = yaml.safe_load((ROOT / "config/config.yaml").read_text())["study"]["figures"]
+    for name in figures:
+        path = study / "results/figures" / f"{name}.png"
+        assert path.exists() and path.stat().st_size > 10_000, name
+
+
+def test_aggregates_have_the_factors_as_dimensions(study):
+    sets = yaml.safe_load((ROOT / "config/config.yaml").read_text())["study"]["sets"]
+    for name, levels in sets.items():
+        with xr.open_dataset(study / "results/aggregate" / f"{name}.nc") as ds:
+            for factor in ("sea", "heading", "speed", "mooring_spacing", "depth"):
+                assert ds.sizes[factor] == len(levels[factor]), (name, factor)
+            assert ds.sizes["seed"] == 2
+            assert ds.max_carbody_displacement.dims == ("sea", "heading", "speed", "mooring_spacing", "depth", "seed")
+            assert ds.max_sft_displacement.dims[-1] == "x"
+            assert ds.max_carbody_displacement.notnull().all()
+            assert ds.attrs["runs"] == ds.max_carbody_displacement.size
+
+
+def test_run_files_carry_their_factors(study):
+    path = study / "results/runs/operational/h90_v200_mnone_d60/seed1.nc"
+    with xr.open_dataset(path) as ds:
+        assert ds.attrs["factor_mooring_spacing_m"] == float("inf")
+        assert ds.attrs["seed"] == 1 and ds.attrs["tunnel_present"] == 0
+
+
+def test_second_run_does_nothing(study):
+    assert planned(snakemake(study, "-n")) == {}
+
+
+def test_report(study):
+    out = study / "results/report.html"
+    snakemake(study, "--report", str(out))
+    text = out.read_text()
+    assert "paper Fig. 24" in text and "fig07.png" in text
+
+
+def test_editing_a_figure_script_reruns_only_that_figure(study):
+    script = study / "workflow/scripts/figures/fig12.py"
+    script.write_text(script.read_text() + "\n# edited\n")
+    assert planned(snakemake(study, "-n")) == {"figure": 1, "all": 1}
+
+
+def test_adding_a_seed_runs_only_the_new_jobs(study):
+    jobs = planned(snakemake(study, "-n", extra={"study": {"seeds": 3}}))
+    # one new run per case of the study sets (39 cases), nothing rerun
+    assert jobs["simulate"] == 39
+    assert "modes" not in jobs and "waves" not in jobs
+
+
+def test_changing_a_model_parameter_reruns_what_depends_on_it(study):
+    jobs = planned(snakemake(study, "-n", extra={"tunnel": {"damping_ratio": 0.03}}))
+    assert jobs["model_config"] == 1 and jobs["simulate"] == 78
+
+
+def test_paper_study_lists_its_runs_and_figures():
+    proc = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--cores", "2"], cwd=ROOT,
+                          capture_output=True, text=True)
+    jobs = planned(proc)
+    assert jobs["simulate"] == 468 or "Nothing" in proc.stdout
+    assert jobs["figure"] == 21
+
+
+SPEEDS = {"sea": ["operational"], "heading": [90], "speed": [200], "mooring_spacing": [25], "depth": [60]}
+
+
+@pytest.mark.parametrize("override,named", [
+    ({"study": {"colour": "red"}}, "colour"),
+    ({"study": {"seeds": "many"}}, "seeds"),
+    ({"study": {"sets": {"speeds": {**SPEEDS, "speed": []}}}}, "speed"),
+    ({"study": {"sets": {"speeds": {**SPEEDS, "mooring_spacing": [0]}}}}, "mooring_spacing"),
+    ({"tunnel": {"damping_ratio": -1}}, "tunnel.damping_ratio"),
+])
+def test_invalid_config_is_rejected_before_any_job(tmp_path, override, named):
+    for item in ("Snakefile", "workflow", "config"):
+        src = ROOT / item
+        (shutil.copytree if src.is_dir() else shutil.copy)(src, tmp_path / item)
+    proc = snakemake(tmp_path, check=False, extra=override)
+    assert proc.returncode != 0
+    assert named in proc.stdout + proc.stderr
+    assert not (tmp_path / "results").exists()
