@@ -66,3 +66,44 @@ class BandedCholesky:
     def solve_lapack(self, b):
         """The same solve by LAPACK pbtrs (a second, independent implementation)."""
         return sla.cho_solve_banded((self.factor, True), b, check_finite=False)
+
+
+class InverseColumns:
+    """Columns of A^-1 (responses to a unit load at one DOF), solved once and reused.
+
+    The wheels stay on the same rail element for many time steps, so the responses to unit
+    loads at that element's DOFs are computed when a wheel enters it and kept while in use:
+    the same numbers as solving for the wheel loads at every step, for a fraction of the cost.
+    """
+
+    def __init__(self, solver: BandedCholesky, n: int, capacity: int = 64):
+        self.solver = solver
+        self.store = np.zeros((capacity, n))
+        self.slot_of: dict[int, int] = {}
+        self.dof_in = -np.ones(capacity, dtype=int)
+        self.last_used = -np.ones(capacity, dtype=np.int64)
+        self.clock = 0
+        self.solves = 0
+
+    def rows(self, dofs) -> np.ndarray:
+        """Slots (same shape as ``dofs``) of the columns for the given DOFs."""
+        self.clock += 1
+        flat = np.asarray(dofs).ravel()
+        slots = np.empty(flat.size, dtype=int)
+        for k, d in enumerate(flat.tolist()):
+            s = self.slot_of.get(d)
+            if s is None:
+                s = int(np.argmin(self.last_used))
+                if self.last_used[s] == self.clock:
+                    raise RuntimeError("column cache too small for the DOFs of one step")
+                if self.dof_in[s] >= 0:
+                    del self.slot_of[int(self.dof_in[s])]
+                unit = np.zeros(self.store.shape[1])
+                unit[d] = 1.0
+                self.store[s] = self.solver.solve(unit)
+                self.solves += 1
+                self.slot_of[d] = s
+                self.dof_in[s] = d
+            self.last_used[s] = self.clock
+            slots[k] = s
+        return slots.reshape(np.shape(dofs))

@@ -26,7 +26,7 @@ from . import contact, hydrodynamics, irregularity, vehicle, waves
 from .newmark import Newmark
 from .params import Model
 from .randomness import streams
-from .banded import BandedCholesky
+from .banded import BandedCholesky, InverseColumns
 from .structure import TUBE_SHARE, Structure, build
 
 CHUNK = 256  # time steps of wave load evaluated at once
@@ -308,7 +308,7 @@ def passage(model: Model, structure: Structure, exc: Excitation, pre: PreRun, lo
     in_contact = np.ones(4, dtype=bool)
     worst_iterations = 0
     tol = num.contact_tolerance
-    rhs = np.zeros((structure.n, 5))
+    columns = InverseColumns(solver, structure.n)
     eye = np.eye(4)
     started = clock.perf_counter()
 
@@ -327,14 +327,12 @@ def passage(model: Model, structure: Structure, exc: Excitation, pre: PreRun, lo
             x_w = offsets + speed * t1
             dofs, w = structure.rail_interpolation(x_w)
             hm, hc = nm.history(u, v, a)
-            rhs[:, 0] = (1.0 - f) * grid_loads[:, i0] + f * grid_loads[:, i0 + 1] + m @ hm + c @ hc
-            rhs[:, 1:] = 0.0
-            for i in range(4):
-                rhs[dofs[i], 1 + i] += w[i]
-            sol = solver.solve(rhs)
-            u0, influence = sol[:, 0], sol[:, 1:]
+            u0 = solver.solve((1.0 - f) * grid_loads[:, i0] + f * grid_loads[:, i0 + 1] + m @ hm + c @ hc)
+            slots = columns.rows(dofs)                                   # (wheel, 4)
+            unit = columns.store[slots]                                   # (wheel j, b, n)
             y0 = np.einsum("ij,ij->i", w, u0[dofs])
-            g_rail = np.einsum("ik,ikj->ij", w, influence[dofs])   # rail compliance at the wheels
+            # rail compliance at the wheels: G[i, j] = sum_ab w[i, a] w[j, b] A^-1[d_ia, d_jb]
+            g_rail = np.einsum("ia,jb,jbia->ij", w, w, unit[:, :, dofs])
             hmv, hcv = nm.history(q, qd, qdd)
             q0 = av_inv @ (vm.gravity_load + vm.mass @ hmv + vm.damping @ hcv)
             gap = y0 + exc.profile(x_w) - q0[vehicle.WHEEL_DOFS]
@@ -346,7 +344,8 @@ def passage(model: Model, structure: Structure, exc: Excitation, pre: PreRun, lo
                 jac = eye + contact.hertz_stiffness(delta, g_hertz)[:, None] * compliance
                 dp = -np.linalg.solve(jac, residual)
                 p = p + dp
-                change = max(np.max(np.abs(influence @ dp)), np.max(np.abs(hq @ dp)))
+                # Eq. 20 on the displacements the contact moves most: rail at the wheels, vehicle
+                change = max(np.max(np.abs(g_rail @ dp)), np.max(np.abs(hq @ dp)))
                 if change < tol:
                     break
             else:
@@ -355,7 +354,7 @@ def passage(model: Model, structure: Structure, exc: Excitation, pre: PreRun, lo
                     f"iterations at t = {t1:.5f} s (last change {change:.3g} m)")
             worst_iterations = max(worst_iterations, iteration)
             p = contact.hertz_force(gap - compliance @ p, g_hertz)
-            u1 = u0 - influence @ p
+            u1 = u0 - np.einsum("jb,jbn->n", p[:, None] * w, unit)
             q1 = q0 + hq @ p
             v, a = nm.update(u, v, a, u1)
             u = u1
