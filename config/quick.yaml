@@ -10,7 +10,7 @@ numerics:
   time_step: 1.0e-3
   pre_run_time_step: 0.1
   rail_element_length: 0.6
-  tunnel_element_length: 4.0
+  tunnel_element_length: 1.2
 study:
   seeds: 2
   modes:

@@ -43,7 +43,28 @@ def _substitute(cb, b):
     return b
 
 
-_compiled = njit(cache=True, nogil=True)(_substitute) if njit is not None else None
+def _substitute_vector(cb, b):
+    """As ``_substitute`` for one right-hand side b (n,): the hot path of a time step."""
+    kd = cb.shape[0] - 1
+    n = b.shape[0]
+    for j in range(n):
+        b[j] /= cb[0, j]
+        bj = b[j]
+        for i in range(j + 1, min(n - 1, j + kd) + 1):
+            b[i] -= cb[i - j, j] * bj
+    for j in range(n - 1, -1, -1):
+        acc = b[j]
+        for i in range(j + 1, min(n - 1, j + kd) + 1):
+            acc -= cb[i - j, j] * b[i]
+        b[j] = acc / cb[0, j]
+    return b
+
+
+if njit is not None:
+    _compiled = njit(cache=True, nogil=True)(_substitute)
+    _compiled_vector = njit(cache=True, nogil=True)(_substitute_vector)
+else:  # pragma: no cover
+    _compiled = _compiled_vector = None
 
 
 class BandedCholesky:
@@ -61,6 +82,8 @@ class BandedCholesky:
         if _compiled is None:
             return sla.cho_solve_banded((self.factor, True), b, check_finite=False)
         x = np.array(b, dtype=float, order="C", copy=True)
+        if x.ndim == 1:
+            return _compiled_vector(self.factor, x)
         return _compiled(self.factor, x.reshape(x.shape[0], -1)).reshape(x.shape)
 
     def solve_lapack(self, b):
