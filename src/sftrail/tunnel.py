@@ -89,7 +89,9 @@ def free_dofs(mesh: TubeMesh) -> np.ndarray:
 def natural_frequencies(k: sp.spmatrix, m: sp.spmatrix, count: int):
     """Lowest ``count`` natural frequencies (Hz) and mode shapes of K x = w^2 M x."""
     count = min(count, k.shape[0] - 2)
-    vals, vecs = spla.eigsh(k.tocsc(), k=count, M=m.tocsc(), sigma=0.0, which="LM")
+    # a fixed start vector: ARPACK's default is random, which would make runs differ in the last bits
+    start = np.linspace(1.0, 2.0, k.shape[0])
+    vals, vecs = spla.eigsh(k.tocsc(), k=count, M=m.tocsc(), sigma=0.0, which="LM", v0=start)
     order = np.argsort(vals)
     return np.sqrt(np.maximum(vals[order], 0.0)) / (2.0 * np.pi), vecs[:, order]
 
