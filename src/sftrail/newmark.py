@@ -2,6 +2,9 @@
 
 Unconditionally stable and without numerical damping for linear systems. With effective
 stiffness A = K + a0 M + a1 C, a step solves A u1 = F1 + M (a0 u + a2 v + a3 a) + C (a1 u + a4 v + a5 a).
+The solver marches it in incremental form, A du = F1 - K u + M (a2 v + a3 a) + C (a4 v + a5 a),
+u1 = u + du: algebraically the same, but the large a0 M u terms no longer cancel in floating
+point, so round-off scales with the step's change rather than with the displacement.
 """
 
 from __future__ import annotations
@@ -51,6 +54,10 @@ class Newmark:
     def history(self, u, v, a):
         """(mass vector, damping vector): M and C multiply these in the step's right-hand side."""
         return self.a0 * u + self.a2 * v + self.a3 * a, self.a1 * u + self.a4 * v + self.a5 * a
+
+    def increment_history(self, v, a):
+        """(mass vector, damping vector) of the incremental form's right-hand side."""
+        return self.a2 * v + self.a3 * a, self.a4 * v + self.a5 * a
 
     def update(self, u, v, a, u1):
         """Velocity and acceleration at the end of a step with new displacement u1."""

@@ -144,8 +144,8 @@ def integrate_structure(structure, drag, load: WaveLoad, state: StructureState, 
         times = t0 + steps * dt
         forces = load.at(times)
         for j, step in enumerate(steps):
-            hm, hc = nm.history(u, v, a)
-            u1 = solver.solve(forces[:, j] + m @ hm + c @ hc)
+            hm, hc = nm.increment_history(v, a)
+            u1 = u + solver.solve(forces[:, j] - k @ u + m @ hm + c @ hc)
             v, a = nm.update(u, v, a, u1)
             u = u1
             if stats is not None and times[j] >= stats_from:
@@ -326,8 +326,9 @@ def passage(model: Model, structure: Structure, exc: Excitation, pre: PreRun, lo
             f = s - i0
             x_w = offsets + speed * t1
             dofs, w = structure.rail_interpolation(x_w)
-            hm, hc = nm.history(u, v, a)
-            u0 = solver.solve((1.0 - f) * grid_loads[:, i0] + f * grid_loads[:, i0 + 1] + m @ hm + c @ hc)
+            hm, hc = nm.increment_history(v, a)
+            u0 = u + solver.solve((1.0 - f) * grid_loads[:, i0] + f * grid_loads[:, i0 + 1] - k @ u
+                                  + m @ hm + c @ hc)
             slots = columns.rows(dofs)                                   # (wheel, 4)
             unit = columns.store[slots]                                   # (wheel j, b, n)
             y0 = np.einsum("ij,ij->i", w, u0[dofs])
