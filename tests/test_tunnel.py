@@ -126,3 +126,20 @@ def test_rayleigh_coefficients_give_the_ratio_at_both_anchors():
     for f in (0.2, 0.4):
         w = 2 * np.pi * f
         assert (alpha / w + beta * w) / 2 == pytest.approx(0.025)
+
+
+def test_paper_mesh_agrees_with_a_coarse_mesh(tmp_path):
+    """The 0.2 m mesh of the paper and a 0.6 m / 1.2 m mesh give the same tube response: the
+    tube is smooth on the scale of metres, so the answers must not depend on round-off either
+    (the total-form Newmark step lost percents to cancellation on the fine mesh)."""
+    common = ["--no-train", "--length", "1500", "--mooring-spacing", "100", "--pre-run", "200",
+              "--duration", "1", "--points", "96,480,800", "--drag-coefficient", "0", "-q",
+              "--set", "hydrodynamics.drag_max_iterations=1"]
+    fine, coarse = tmp_path / "fine.nc", tmp_path / "coarse.nc"
+    run_cli("simulate", "-o", str(fine), *common, check=True)
+    run_cli("simulate", "-o", str(coarse), *common, "--set", "numerics.rail_element_length=0.6",
+            "--set", "numerics.tunnel_element_length=1.2", check=True)
+    with xr.open_dataset(fine) as f, xr.open_dataset(coarse) as c:
+        a = f.sft_displacement.isel(time=0).values.astype(float)
+        b = c.sft_displacement.isel(time=0).values.astype(float)
+    np.testing.assert_allclose(a, b, rtol=1e-3)
