@@ -80,7 +80,7 @@ class BandedCholesky:
     def solve(self, b):
         """x with A x = b, for b of shape (n,) or (n, m)."""
         if _compiled is None:
-            return sla.cho_solve_banded((self.factor, True), b, check_finite=False)
+            return self.solve_lapack(b)
         x = np.array(b, dtype=float, order="C", copy=True)
         if x.ndim == 1:
             return _compiled_vector(self.factor, x)
@@ -106,7 +106,6 @@ class InverseColumns:
         self.dof_in = -np.ones(capacity, dtype=int)
         self.last_used = -np.ones(capacity, dtype=np.int64)
         self.clock = 0
-        self.solves = 0
 
     def rows(self, dofs) -> np.ndarray:
         """Slots (same shape as ``dofs``) of the columns for the given DOFs."""
@@ -124,7 +123,6 @@ class InverseColumns:
                 unit = np.zeros(self.store.shape[1])
                 unit[d] = 1.0
                 self.store[s] = self.solver.solve(unit)
-                self.solves += 1
                 self.slot_of[d] = s
                 self.dof_in[s] = d
             self.last_used[s] = self.clock

@@ -10,9 +10,10 @@ A run has two phases.
    ``hydrodynamics.drag_tolerance``.
 2. Passage: the vehicle enters in static equilibrium with its first wheelset at the tunnel
    entrance (x = 0) and runs until its last wheelset leaves (x = L). Each Newmark step solves
-   the structure for the wave load and for a unit load at each wheel in one banded solve, then
-   solves the four Hertz contact equations, condensed onto the contact points, by Newton until
-   the displacement change between iterations is below the tolerance of Eq. 20.
+   the structure once for everything but the contact forces, reuses the responses to unit
+   loads at the rail DOFs under the wheels, then solves the four Hertz contact equations,
+   condensed onto the contact points, by Newton until the displacement change between
+   iterations is below the tolerance of Eq. 20.
 """
 
 from __future__ import annotations
@@ -330,10 +331,11 @@ def passage(model: Model, structure: Structure, exc: Excitation, pre: PreRun, lo
             u0 = u + solver.solve((1.0 - f) * grid_loads[:, i0] + f * grid_loads[:, i0 + 1] - k @ u
                                   + m @ hm + c @ hc)
             slots = columns.rows(dofs)                                   # (wheel, 4)
-            unit = columns.store[slots]                                   # (wheel j, b, n)
             y0 = np.einsum("ij,ij->i", w, u0[dofs])
-            # rail compliance at the wheels: G[i, j] = sum_ab w[i, a] w[j, b] A^-1[d_ia, d_jb]
-            g_rail = np.einsum("ia,jb,jbia->ij", w, w, unit[:, :, dofs])
+            # rail compliance at the wheels: G[i, j] = sum_ab w[i, a] w[j, b] A^-1[d_ia, d_jb];
+            # only the 4x4x4x4 entries are gathered, not the whole stored responses
+            at_wheels = columns.store[slots[:, :, None, None], dofs[None, None, :, :]]  # (j, b, i, a)
+            g_rail = np.einsum("ia,jb,jbia->ij", w, w, at_wheels)
             hmv, hcv = nm.history(q, qd, qdd)
             q0 = av_inv @ (vm.gravity_load + vm.mass @ hmv + vm.damping @ hcv)
             gap = y0 + exc.profile(x_w) - q0[vehicle.WHEEL_DOFS]
@@ -355,7 +357,9 @@ def passage(model: Model, structure: Structure, exc: Excitation, pre: PreRun, lo
                     f"iterations at t = {t1:.5f} s (last change {change:.3g} m)")
             worst_iterations = max(worst_iterations, iteration)
             p = contact.hertz_force(gap - compliance @ p, g_hertz)
-            u1 = u0 - np.einsum("jb,jbn->n", p[:, None] * w, unit)
+            u1 = u0
+            for slot, weight in zip(slots.ravel(), (p[:, None] * w).ravel()):
+                u1 -= weight * columns.store[slot]                       # in place, no copy
             q1 = q0 + hq @ p
             v, a = nm.update(u, v, a, u1)
             u = u1
