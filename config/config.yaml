@@ -96,16 +96,24 @@ run:
   points: null                   # explicit list of points (m) replaces the two above
 
 numerics:
-  solver: reference
-  time_step: 1.0e-4              # s, passage (paper: 1e-4)
-  pre_run_time_step: 0.05        # s, pre-run without the vehicle (sub-hertz content)
-  no_train_time_step: 0.005      # s, runs without the train
-  wave_load_time_step: 0.01      # s, wave loads sampled at this step, linear in between
-  rail_element_length: 0.2       # m (paper: 0.2), must divide the sleeper spacing
-  tunnel_element_length: 0.2     # m (paper: 0.2)
+  solver: fast                   # fast | reference (docs/model.md): same model, other discretisation
   contact_tolerance: 1.0e-10     # m, paper Eq. 20
   contact_max_iterations: 50
-  track_margin: 10.0             # m of track beyond the vehicle at both ends
+  reference:                     # the paper's discretisation, unchanged
+    time_step: 1.0e-4            # s, passage (paper: 1e-4)
+    pre_run_time_step: 0.05      # s, pre-run without the vehicle (sub-hertz content)
+    no_train_time_step: 0.005    # s, runs without the train
+    wave_load_time_step: 0.01    # s, wave loads sampled at this step, linear in between
+    rail_element_length: 0.2     # m (paper: 0.2), must divide the sleeper spacing
+    tunnel_element_length: 0.2   # m (paper: 0.2)
+    track_margin: 10.0           # m of track beyond the vehicle at both ends
+  fast:                          # chosen by the convergence study in docs/performance.md
+    time_step: 5.0e-4            # s, vehicle and track window
+    tube_time_step: 2.5e-3       # s, tube response to the train (a multiple of time_step)
+    wave_grid_step: 0.05         # s, steady wave response sampled here, cubic Hermite in between
+    rail_element_length: 0.2     # m, rail elements of the travelling track window
+    tunnel_element_length: 5.0   # m, tube elements
+    track_margin: 10.0           # m, the track window reaches this far beyond the vehicle
 
 output:
   rate: 200.0                    # Hz, time series sampling (maxima use every solver step)

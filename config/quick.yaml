@@ -7,10 +7,11 @@ tunnel:
 run:
   pre_run: 30.0
 numerics:
-  time_step: 1.0e-3
-  pre_run_time_step: 0.1
-  rail_element_length: 0.6
-  tunnel_element_length: 1.2
+  reference:
+    time_step: 1.0e-3
+    pre_run_time_step: 0.1
+    rail_element_length: 0.6
+    tunnel_element_length: 1.2
 study:
   seeds: 2
   modes:

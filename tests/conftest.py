@@ -14,8 +14,8 @@ from sftrail.params import Model
 # A short tunnel, coarse meshes and a short pre-run: the physics is the paper's, the cost is not.
 QUICK = [
     "tunnel.length=120", "tunnel.mooring_spacing=40", "run.pre_run=20",
-    "numerics.time_step=5e-4", "numerics.rail_element_length=0.6",
-    "numerics.tunnel_element_length=2.0", "numerics.pre_run_time_step=0.1",
+    "numerics.reference.time_step=5e-4", "numerics.reference.rail_element_length=0.6",
+    "numerics.reference.tunnel_element_length=2.0", "numerics.reference.pre_run_time_step=0.1",
 ]
 
 

@@ -60,7 +60,7 @@ def test_waves_command(tmp_path):
 def test_modes_command(tmp_path):
     out = tmp_path / "m.nc"
     run_cli("modes", "-o", str(out), "--mooring-spacing", "50", "--count", "4", "--length", "300", "-q",
-            "--set", "numerics.tunnel_element_length=2", "--set", "numerics.rail_element_length=0.6", check=True)
+            "--set", "numerics.reference.tunnel_element_length=2", "--set", "numerics.reference.rail_element_length=0.6", check=True)
     with xr.open_dataset(out) as ds:
         assert ds.frequency.dims == ("mode",) and ds.shape.dims == ("mode", "x")
         assert np.all(np.diff(ds.frequency.values) > 0)
@@ -84,7 +84,9 @@ BAD = [
     (["--seed", "-1"], "--seed"),
     (["--seed", "1.5"], "--seed"),
     (["--set", "tunnel.colour=red"], "tunnel.colour"),
-    (["--set", "numerics.time_step=0"], "numerics.time_step"),
+    (["--set", "numerics.fast.time_step=0"], "numerics.fast.time_step"),
+    (["--solver", "slow"], "--solver"),
+    (["--set", "numerics.fast.tube_time_step=7e-4"], "numerics.fast.tube_time_step"),
     (["--set", "nonsense"], "--set"),
     (["--points", "10,abc"], "--points"),
     (["--points", "5000"], "run.points"),

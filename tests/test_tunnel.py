@@ -19,9 +19,9 @@ def smeared_frequency(n, t, mass):
 
 
 def test_tube_modes_match_beam_on_smeared_springs():
-    m = model("tunnel.length=1500", "tunnel.mooring_spacing=25", "numerics.tunnel_element_length=5", quick=False)
+    m = model("tunnel.length=1500", "tunnel.mooring_spacing=25", "numerics.reference.tunnel_element_length=5", quick=False)
     t = m.tunnel
-    mesh = tube.tube_mesh(t, m.numerics.tunnel_element_length)
+    mesh = tube.tube_mesh(t, m.numerics.reference.tunnel_element_length)
     k, mm = tube.tube_matrices(t, mesh)
     free = tube.free_dofs(mesh)
     f, _ = tube.natural_frequencies(k[free][:, free], mm[free][:, free], 6)
@@ -33,7 +33,7 @@ def test_paper_first_frequency_at_150_m(tmp_path):
     """Dry tube with both track lines: about 0.23 Hz at L_m = 150 m (paper section 3.1)."""
     out = tmp_path / "modes.nc"
     run_cli("modes", "-o", str(out), "--mooring-spacing", "150", "--count", "3", "-q",
-            "--set", "numerics.tunnel_element_length=5", "--set", "numerics.rail_element_length=0.6", check=True)
+            "--set", "numerics.reference.tunnel_element_length=5", "--set", "numerics.reference.rail_element_length=0.6", check=True)
     m = model(quick=False)
     with xr.open_dataset(out) as ds:
         f1 = float(ds.frequency[0])
@@ -47,8 +47,8 @@ def test_paper_first_frequency_at_150_m(tmp_path):
 
 def test_wet_modes_are_lower_by_the_added_mass(tmp_path):
     out_dry, out_wet = tmp_path / "dry.nc", tmp_path / "wet.nc"
-    common = ["--mooring-spacing", "25", "--count", "2", "-q", "--set", "numerics.tunnel_element_length=5",
-              "--set", "numerics.rail_element_length=0.6"]
+    common = ["--mooring-spacing", "25", "--count", "2", "-q", "--set", "numerics.reference.tunnel_element_length=5",
+              "--set", "numerics.reference.rail_element_length=0.6"]
     run_cli("modes", "-o", str(out_dry), *common, check=True)
     run_cli("modes", "-o", str(out_wet), "--wet", *common, check=True)
     m = model(quick=False)
@@ -59,15 +59,22 @@ def test_wet_modes_are_lower_by_the_added_mass(tmp_path):
     assert ratio == pytest.approx(np.sqrt(dry_mass / wet_mass), rel=5e-3)
 
 
-def test_regular_beam_sea_gives_sdof_amplitude(tmp_path):
+SOLVER_MESHES = {
+    "fast": ["--solver", "fast", "--set", "numerics.fast.tunnel_element_length=5"],
+    "reference": ["--solver", "reference", "--set", "numerics.reference.tunnel_element_length=5",
+                  "--set", "numerics.reference.rail_element_length=0.6"],
+}
+
+
+@pytest.mark.parametrize("solver", ["fast", "reference"])
+def test_regular_beam_sea_gives_sdof_amplitude(tmp_path, solver):
     """Cd = 0, regular beam sea, far from the ends: each metre is a damped SDOF oscillator."""
     height, period, spacing = 2.0, 8.0, 25.0
     out = tmp_path / "sdof.nc"
     args = ["simulate", "-o", str(out), "-q", "--no-train", "--sea", "regular", "--wave-height", str(height),
             "--wave-period", str(period), "--drag-coefficient", "0", "--mooring-spacing", str(spacing),
-            "--length", "1500", "--pre-run", "240", "--duration", "64", "--points", "750",
-            "--set", "numerics.tunnel_element_length=5", "--set", "numerics.rail_element_length=0.6",
-            "--set", "numerics.no_train_time_step=0.02", "--set", "numerics.pre_run_time_step=0.02"]
+            "--length", "1500", "--pre-run", "240", "--duration", "64", "--points", "750", *SOLVER_MESHES[solver],
+            "--set", "numerics.reference.no_train_time_step=0.02", "--set", "numerics.reference.pre_run_time_step=0.02"]
     run_cli(*args, check=True)
     with xr.open_dataset(out) as ds:
         t = ds.time.values
@@ -96,15 +103,18 @@ def hetenyi(x, p, k, ei):
     return -p * b / (2 * k) * np.exp(-b * s) * (np.cos(b * s) + np.sin(b * s))
 
 
-def test_slow_vehicle_gives_hetenyi_deflection(tmp_path):
+@pytest.mark.parametrize("solver", ["fast", "reference"])
+def test_slow_vehicle_gives_hetenyi_deflection(tmp_path, solver):
     """A calm sea and a slow vehicle on a smooth track: the tube deflects as a beam on springs."""
     spacing, inertia, length, speed_kmh = 10.0, 78.0, 300.0, 18.0
     out = tmp_path / "hetenyi.nc"
     run_cli("simulate", "-o", str(out), "-q", "--sea", "calm", "--irregularity", "none",
             "--mooring-spacing", str(spacing), "--length", str(length), "--speed", str(speed_kmh),
             "--pre-run", "0", "--points", "150",
-            "--set", f"tunnel.second_moment_of_area={inertia}", "--set", "numerics.tunnel_element_length=2",
-            "--set", "numerics.rail_element_length=0.6", "--set", "numerics.time_step=4e-3", check=True)
+            "--set", f"tunnel.second_moment_of_area={inertia}", "--solver", solver,
+            *(f"--set=numerics.{solver}.{key}" for key in (
+                "tunnel_element_length=2", "rail_element_length=0.6", "time_step=4e-3")),
+            "--set", "numerics.fast.tube_time_step=4e-3", check=True)
     m = model(f"tunnel.second_moment_of_area={inertia}", f"tunnel.mooring_spacing={spacing}", quick=False)
     with xr.open_dataset(out) as ds:
         t = ds.time.values
@@ -134,11 +144,11 @@ def test_paper_mesh_agrees_with_a_coarse_mesh(tmp_path):
     (the total-form Newmark step lost percents to cancellation on the fine mesh)."""
     common = ["--no-train", "--length", "1500", "--mooring-spacing", "100", "--pre-run", "200",
               "--duration", "1", "--points", "96,480,800", "--drag-coefficient", "0", "-q",
-              "--set", "hydrodynamics.drag_max_iterations=1"]
+              "--solver", "reference", "--set", "hydrodynamics.drag_max_iterations=1"]
     fine, coarse = tmp_path / "fine.nc", tmp_path / "coarse.nc"
     run_cli("simulate", "-o", str(fine), *common, check=True)
-    run_cli("simulate", "-o", str(coarse), *common, "--set", "numerics.rail_element_length=0.6",
-            "--set", "numerics.tunnel_element_length=1.2", check=True)
+    run_cli("simulate", "-o", str(coarse), *common, "--set", "numerics.reference.rail_element_length=0.6",
+            "--set", "numerics.reference.tunnel_element_length=1.2", check=True)
     with xr.open_dataset(fine) as f, xr.open_dataset(coarse) as c:
         a = f.sft_displacement.isel(time=0).values.astype(float)
         b = c.sft_displacement.isel(time=0).values.astype(float)

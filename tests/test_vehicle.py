@@ -62,14 +62,16 @@ def test_hertz_law():
     assert contact.hertz_stiffness(d, g) == pytest.approx((contact.hertz_force(d + h, g) - contact.hertz_force(d - h, g)) / (2 * h), rel=1e-6)
 
 
-def test_smooth_stiff_track_keeps_static_wheel_loads(tmp_path):
+@pytest.mark.parametrize("solver", ["fast", "reference"])
+def test_smooth_stiff_track_keeps_static_wheel_loads(tmp_path, solver):
     """On a smooth land track made nearly rigid, wheel loads stay at the static load."""
     out = tmp_path / "rigid.nc"
     run_cli("simulate", "-o", str(out), "-q", "--mooring-spacing", "none", "--irregularity", "none",
             "--length", "60", "--sea", "calm", "--pre-run", "0",
             "--set", "track.pad_stiffness=1e12", "--set", "track.ballast_stiffness=1e12",
             "--set", "track.subgrade_stiffness=1e12", "--set", "track.rail_youngs_modulus=1e15",
-            "--set", "numerics.rail_element_length=0.6", "--set", "numerics.time_step=1e-3", check=True)
+            "--solver", solver, "--set", f"numerics.{solver}.rail_element_length=0.6",
+            "--set", f"numerics.{solver}.time_step=1e-3", "--set", "numerics.fast.tube_time_step=1e-3", check=True)
     import xarray as xr
     with xr.open_dataset(out) as ds:
         force = ds.wheel_rail_force.values

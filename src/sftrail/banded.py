@@ -65,6 +65,7 @@ if njit is not None:
     _compiled_vector = njit(cache=True, nogil=True)(_substitute_vector)
 else:  # pragma: no cover
     _compiled = _compiled_vector = None
+compiled_substitute_vector = _compiled_vector  # callable from other compiled code (fast solver)
 
 
 class BandedCholesky:

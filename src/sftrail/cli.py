@@ -21,7 +21,7 @@ EXIT_USAGE = 2
 SIMULATE_KEYS = {
     "heading": "sea.heading", "speed": "run.speed", "depth": "tunnel.depth", "seed": "run.seed",
     "drag_coefficient": "hydrodynamics.drag_coefficient", "length": "tunnel.length",
-    "pre_run": "run.pre_run", "duration": "run.duration",
+    "pre_run": "run.pre_run", "duration": "run.duration", "solver": "numerics.solver",
 }
 
 
@@ -65,6 +65,7 @@ def parser() -> Parser:
     s.add_argument("--points", help="comma-separated observation points, m")
     s.add_argument("--no-train", action="store_true", help="tunnel and track under waves only")
     s.add_argument("--duration", help="s, record length with --no-train")
+    s.add_argument("--solver", help="fast (default) or reference (the paper's discretisation)")
 
     m = sub.add_parser("modes", help="natural frequencies and mode shapes to NetCDF")
     _common(m)

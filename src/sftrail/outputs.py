@@ -3,26 +3,74 @@
 from __future__ import annotations
 
 import time as clock
+from dataclasses import dataclass
 
 import numpy as np
 import xarray as xr
 
-from . import io, solver, waves
+from . import fast, io, solver, waves
 from .params import KMH, Model
 from .structure import build
+
+
+@dataclass
+class _Solution:
+    """What either solver hands to the dataset: the record, the drag, the discretisation."""
+
+    record: object                      # solver.Passage or a tube history
+    drag: np.ndarray | None             # b per element of the tube mesh, N s/m^2
+    element_x: np.ndarray | None        # m, tube element midpoints
+    element_length: float
+    dofs: int
+    rayleigh: tuple[float, float, float]
+    drag_iterations: int
+    drag_change: float
+
+
+def _reference(model: Model, exc, log) -> _Solution:
+    structure = build(model)
+    pre = solver.pre_run(model, structure, exc, log=log)
+    if model.run.train:
+        record = solver.passage(model, structure, exc, pre, log=log)
+    else:
+        record = solver.no_train(model, structure, exc, pre)
+    mesh = structure.mesh
+    return _Solution(record, pre.drag if mesh else None, mesh.midpoints if mesh else None,
+                     mesh.element_length if mesh else 0.0, structure.n, structure.rayleigh,
+                     pre.iterations, pre.drag_change)
+
+
+def _fast(model: Model, exc, log) -> _Solution:
+    if model.run.train:
+        run = fast.passage(model, exc, log=log)
+        record, waves, system = run.passage, run.waves, run.system
+        dofs = run.window.n + (system.n if system else 0)
+    elif model.tunnel.present:
+        record, waves, system = fast.no_train(model, exc, log=log)
+        dofs = system.n
+    else:
+        rate = model.output.rate
+        times = np.arange(int(round(model.run.duration * rate)) + 1) / rate
+        n_points = len(model.run.points)
+        record = solver.TubeHistory(times, np.zeros((times.size, n_points)), np.zeros(n_points))
+        waves, system, dofs = None, None, 0
+    if system is None:
+        return _Solution(record, None, None, 0.0, dofs, (0.0, 0.0, float("nan")), 0, 0.0)
+    mesh = system.mesh
+    return _Solution(record, waves.drag, mesh.midpoints, mesh.element_length, dofs, system.rayleigh,
+                     waves.iterations, waves.drag_change)
 
 
 def simulate(model: Model, log=None) -> xr.Dataset:
     """Run the pre-run and the passage (or the no-train record) and describe the result."""
     started = clock.perf_counter()
-    structure = build(model)
     exc = solver.excitation(model)
-    pre = solver.pre_run(model, structure, exc, log=log)
+    sol = (_fast if model.numerics.solver == "fast" else _reference)(model, exc, log)
+    res = sol.record
     points = np.asarray(model.run.points)
     v = io.variable
     coords = {"x": v(("x",), points, "m", "observation point along the tunnel from its entrance")}
     if model.run.train:
-        res = solver.passage(model, structure, exc, pre, log=log)
         coords["time"] = v(("time",), res.time, "s", "time since the first wheelset entered the tunnel")
         coords["wheelset"] = v(("wheelset",), np.arange(1, 5), "1", "wheelset number, 1 leading")
         data = {
@@ -49,28 +97,27 @@ def simulate(model: Model, log=None) -> xr.Dataset:
         }
         extra = {"passage_steps": res.steps, "contact_iterations_max": res.contact_iterations_max}
     else:
-        res = solver.no_train(model, structure, exc, pre)
         coords["time"] = v(("time",), res.time, "s", "time since the end of the pre-run")
         data = {
             "sft_displacement": v(("time", "x"), res.sft_displacement, "m", "tunnel vertical displacement (upward)"),
             "max_sft_displacement": v(("x",), res.max_sft_displacement, "m", "maximum absolute tunnel displacement"),
         }
         extra = {}
-    if structure.mesh is not None:
-        mesh = structure.mesh
-        coords["element_x"] = v(("element",), mesh.midpoints, "m", "tube element midpoint")
-        data["drag_linearised"] = v(("element",), pre.drag, "N s m-2",
+    if sol.drag is not None:
+        coords["element_x"] = v(("element",), sol.element_x, "m", "tube element midpoint")
+        data["drag_linearised"] = v(("element",), sol.drag, "N s m-2",
                                     "linearised drag coefficient b per metre of the whole tube (Eq. 4)")
     ds = xr.Dataset(data, coords=coords)
     ds.attrs.update(io.provenance(model, "simulate"))
     ds.attrs.update(factors(model))
-    alpha, beta, f1 = structure.rayleigh
+    alpha, beta, f1 = sol.rayleigh
     ds.attrs.update({
-        "structure_dofs": structure.n,
-        "tunnel_present": int(structure.mesh is not None),
-        "tunnel_element_length_m": structure.mesh.element_length if structure.mesh else 0.0,
+        "solver": model.numerics.solver,
+        "structure_dofs": sol.dofs,
+        "tunnel_present": int(model.tunnel.present),
+        "tunnel_element_length_m": sol.element_length,
         "rayleigh_alpha_per_s": alpha, "rayleigh_beta_s": beta, "rayleigh_anchor_f1_hz": f1,
-        "drag_iterations": pre.iterations, "drag_last_change": pre.drag_change,
+        "drag_iterations": sol.drag_iterations, "drag_last_change": sol.drag_change,
         "wave_components": exc.field.size, "wave_components_loading": exc.loads.size,
         "wall_time_s": round(clock.perf_counter() - started, 3),
         **extra,

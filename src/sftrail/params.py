@@ -15,7 +15,7 @@ from .config import ConfigError, choice, flag, lookup, number
 KMH = 1.0 / 3.6  # m/s per km/h
 
 SEA_STATES_EXTRA = ("calm", "regular")
-SOLVERS = ("reference",)
+SOLVERS = ("fast", "reference")
 
 
 @dataclass(frozen=True)
@@ -149,17 +149,46 @@ class Run:
 
 
 @dataclass(frozen=True)
+class ReferenceNumerics:
+    """The paper's discretisation: the whole track and the tube meshed finely, one time step."""
+
+    time_step: float              # s, passage
+    pre_run_time_step: float      # s
+    no_train_time_step: float     # s
+    wave_load_time_step: float    # s, wave loads sampled at this step, linear in between
+    rail_element_length: float    # m
+    tunnel_element_length: float  # m
+    track_margin: float           # m of track beyond the vehicle at both ends
+
+
+@dataclass(frozen=True)
+class FastNumerics:
+    """The fast solver's discretisation (docs/model.md, "The fast solver")."""
+
+    time_step: float              # s, vehicle and track window
+    tube_time_step: float         # s, the tube's response to the train (a multiple of time_step)
+    wave_grid_step: float         # s, the tube's wave response sampled at this step, cubic in between
+    rail_element_length: float    # m
+    tunnel_element_length: float  # m
+    track_margin: float           # m, the track window reaches this far beyond the vehicle
+
+    @property
+    def tube_substeps(self) -> int:
+        return int(round(self.tube_time_step / self.time_step))
+
+
+@dataclass(frozen=True)
 class Numerics:
-    solver: str
-    time_step: float
-    pre_run_time_step: float
-    no_train_time_step: float
-    wave_load_time_step: float
-    rail_element_length: float
-    tunnel_element_length: float
-    contact_tolerance: float
+    solver: str                   # 'fast' or 'reference'
+    contact_tolerance: float      # m, Eq. 20
     contact_max_iterations: int
-    track_margin: float
+    reference: ReferenceNumerics
+    fast: FastNumerics
+
+    @property
+    def active(self):
+        """The discretisation of the chosen solver."""
+        return self.fast if self.solver == "fast" else self.reference
 
 
 @dataclass(frozen=True)
@@ -188,14 +217,7 @@ class Model:
         out = {}
         for group in ("sea", "hydro", "tunnel", "vehicle", "track", "contact", "irregularity",
                       "run", "numerics", "output"):
-            for key, value in asdict(getattr(self, group)).items():
-                if value is None:
-                    value = "none"
-                elif isinstance(value, bool):
-                    value = int(value)
-                elif isinstance(value, tuple):
-                    value = list(value)
-                out[f"{group}.{key}"] = value
+            _flatten(asdict(getattr(self, group)), group, out)
         return out
 
     @classmethod
@@ -205,6 +227,20 @@ class Model:
             track=_track(cfg), contact=_contact(cfg), irregularity=_irregularity(cfg),
             run=_run(cfg), numerics=_numerics(cfg), output=_output(cfg), config=cfg,
         )
+
+
+def _flatten(values: dict, prefix: str, out: dict) -> None:
+    for key, value in values.items():
+        if isinstance(value, dict):
+            _flatten(value, f"{prefix}.{key}", out)
+            continue
+        if value is None:
+            value = "none"
+        elif isinstance(value, bool):
+            value = int(value)
+        elif isinstance(value, tuple):
+            value = list(value)
+        out[f"{prefix}.{key}"] = value
 
 
 def _sea(cfg):
@@ -360,27 +396,51 @@ def _run(cfg):
     )
 
 
-def _numerics(cfg):
-    track_spacing = number(cfg, "track.sleeper_spacing", positive=True)
-    rail = number(cfg, "numerics.rail_element_length", positive=True)
-    ratio = track_spacing / rail
+def _element_length(cfg, key, divides: float, divides_name: str):
+    value = number(cfg, key, positive=True)
+    ratio = divides / value
     if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
-        raise ConfigError("numerics.rail_element_length", rail,
-                          f"must divide track.sleeper_spacing={track_spacing:g} m into whole elements")
-    tunnel_el = number(cfg, "numerics.tunnel_element_length", positive=True)
+        raise ConfigError(key, value, f"must divide {divides_name}={divides:g} m into whole elements")
+    return value
+
+
+def _tunnel_element_length(cfg, key):
+    value = number(cfg, key, positive=True)
     length = number(cfg, "tunnel.length", positive=True)
-    if tunnel_el > length / 4:
-        raise ConfigError("numerics.tunnel_element_length", tunnel_el, f"must be <= tunnel.length/4 = {length / 4:g} m")
+    if value > length / 4:
+        raise ConfigError(key, value, f"must be <= tunnel.length/4 = {length / 4:g} m")
+    return value
+
+
+def _numerics(cfg):
+    spacing = number(cfg, "track.sleeper_spacing", positive=True)
+    ref, fast = "numerics.reference.", "numerics.fast."
+    reference = ReferenceNumerics(
+        time_step=number(cfg, ref + "time_step", positive=True, maximum=0.01),
+        pre_run_time_step=number(cfg, ref + "pre_run_time_step", positive=True, maximum=1.0),
+        no_train_time_step=number(cfg, ref + "no_train_time_step", positive=True, maximum=1.0),
+        wave_load_time_step=number(cfg, ref + "wave_load_time_step", positive=True, maximum=1.0),
+        rail_element_length=_element_length(cfg, ref + "rail_element_length", spacing, "track.sleeper_spacing"),
+        tunnel_element_length=_tunnel_element_length(cfg, ref + "tunnel_element_length"),
+        track_margin=number(cfg, ref + "track_margin", minimum=0.0),
+    )
+    dt = number(cfg, fast + "time_step", positive=True, maximum=0.01)
+    tube_dt = number(cfg, fast + "tube_time_step", positive=True, maximum=0.1)
+    if tube_dt < dt * (1 - 1e-9) or abs(tube_dt / dt - round(tube_dt / dt)) > 1e-6:
+        raise ConfigError(fast + "tube_time_step", tube_dt,
+                          f"must be a whole multiple of numerics.fast.time_step={dt:g} s")
+    fast_numerics = FastNumerics(
+        time_step=dt, tube_time_step=tube_dt,
+        wave_grid_step=number(cfg, fast + "wave_grid_step", positive=True, maximum=1.0),
+        rail_element_length=_element_length(cfg, fast + "rail_element_length", spacing, "track.sleeper_spacing"),
+        tunnel_element_length=_tunnel_element_length(cfg, fast + "tunnel_element_length"),
+        track_margin=number(cfg, fast + "track_margin", positive=True),
+    )
     return Numerics(
         solver=choice(cfg, "numerics.solver", SOLVERS),
-        time_step=number(cfg, "numerics.time_step", positive=True, maximum=0.01),
-        pre_run_time_step=number(cfg, "numerics.pre_run_time_step", positive=True, maximum=1.0),
-        no_train_time_step=number(cfg, "numerics.no_train_time_step", positive=True, maximum=1.0),
-        wave_load_time_step=number(cfg, "numerics.wave_load_time_step", positive=True, maximum=1.0),
-        rail_element_length=rail, tunnel_element_length=tunnel_el,
         contact_tolerance=number(cfg, "numerics.contact_tolerance", positive=True),
         contact_max_iterations=number(cfg, "numerics.contact_max_iterations", minimum=1, integer=True),
-        track_margin=number(cfg, "numerics.track_margin", minimum=0.0),
+        reference=reference, fast=fast_numerics,
     )
 
 

@@ -190,7 +190,7 @@ def pre_run(model: Model, structure: Structure, exc: Excitation, log=None) -> Pr
     n = structure.n
     t = model.tunnel
     n_el = structure.mesh.n_elements if structure.mesh else 0
-    dt = model.numerics.pre_run_time_step
+    dt = model.numerics.reference.pre_run_time_step
     n_steps = int(round(model.run.pre_run / dt))
     if structure.mesh is None or exc.loads.size == 0 or n_steps == 0:
         return PreRun(StructureState.rest(n), np.zeros(n_el), 0, 0.0)
@@ -246,7 +246,8 @@ def _output_stride(dt: float, rate: float) -> int:
 def passage(model: Model, structure: Structure, exc: Excitation, pre: PreRun, log=None) -> Passage:
     """The vehicle's passage from entry to exit with Hertz contact (Eqs. 17, 19, 20)."""
     num = model.numerics
-    dt = num.time_step
+    ref = num.reference
+    dt = ref.time_step
     speed = model.run.speed
     vm = vehicle.vehicle_matrices(model.vehicle, model.sea.gravity)
     g_hertz = model.contact.hertz_constant
@@ -313,7 +314,7 @@ def passage(model: Model, structure: Structure, exc: Excitation, pre: PreRun, lo
     eye = np.eye(4)
     started = clock.perf_counter()
 
-    wave_step = num.wave_load_time_step
+    wave_step = ref.wave_load_time_step
     for start in range(0, n_steps, CHUNK * 16):
         steps = np.arange(start + 1, min(start + CHUNK * 16, n_steps) + 1)
         times = steps * dt
@@ -402,7 +403,7 @@ class TubeHistory:
 
 def no_train(model: Model, structure: Structure, exc: Excitation, pre: PreRun) -> TubeHistory:
     """Tube and track under waves for ``run.duration`` after the pre-run, no vehicle."""
-    dt = model.numerics.no_train_time_step
+    dt = model.numerics.reference.no_train_time_step
     n_steps = int(round(model.run.duration / dt))
     stride = _output_stride(dt, model.output.rate)
     op = structure.tube_operator(np.asarray(model.run.points))

@@ -83,7 +83,7 @@ def _embed(coo: sp.coo_matrix, rows_map: np.ndarray, n: int) -> sp.csr_matrix:
 def track_extent(model: Model) -> tuple[float, float]:
     """Track from the last wheelset at entry to the first at exit, plus the margin, m."""
     span = model.vehicle.wheelbase_span
-    margin = model.numerics.track_margin
+    margin = model.numerics.reference.track_margin
     return -(span + margin), model.tunnel.length + span + margin
 
 
@@ -91,9 +91,9 @@ def build(model: Model) -> Structure:
     """Assemble the track (on the tube or on rigid ground) and the tube, in solver order."""
     t = model.tunnel
     x_from, x_to = track_extent(model)
-    tm = track_mesh(model.track, model.numerics.rail_element_length, x_from, x_to)
+    tm = track_mesh(model.track, model.numerics.reference.rail_element_length, x_from, x_to)
     k_tr, c_tr, m_tr = track_matrices(model.track, tm)
-    mesh = tube.tube_mesh(t, model.numerics.tunnel_element_length) if t.present else None
+    mesh = tube.tube_mesh(t, model.numerics.reference.tunnel_element_length) if t.present else None
     n_tube = mesh.n_dofs if mesh else 0
     size = tm.n_dofs + n_tube
 

@@ -1,0 +1,200 @@
+"""The tube's steady response to the sea, one wave component at a time (paper Eqs. 1-7).
+
+The structure is linear once the drag is linearised (Eq. 4), and every wave component is a
+harmonic of the repeat period, so the response the paper's pre-run is run to reach is, in
+the limit of a long pre-run, the sum of the steady responses to each component:
+
+    (K - w^2 (M + Ma) + i w (C + Cd)) U(w) = Q(w),        u(t) = Re sum U e^{i w t}
+
+solved once per component on the banded tube matrices. The track rides on the tube as mass:
+its own modes (tens of hertz) are far above the sea's (below 1 Hz), so at wave frequencies it
+moves with the tube (docs/model.md, "The fast solver").
+
+The drag linearisation is iterated as in the time-domain pre-run (``solver.pre_run``): b of
+each element follows from the standard deviation of the relative velocity over the second
+half of the pre-run, here the exact time average of the steady response over that window.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.linalg as sla
+import scipy.sparse as sp
+
+from . import hydrodynamics
+from . import tunnel as tube
+from .params import Model
+from .structure import TUBE_SHARE
+from .waves import WaveField
+
+
+@dataclass
+class TubeSystem:
+    """The modelled tube share with the track's mass on it, free DOFs in mesh order (banded)."""
+
+    mesh: tube.TubeMesh
+    free: np.ndarray              # tube-local DOF of each row
+    row: np.ndarray               # tube-local DOF -> row (-1 where pinned)
+    stiffness: sp.csr_matrix      # N/m: bending + moorings
+    mass: sp.csr_matrix           # kg: tube + added mass + track
+    damping: sp.csr_matrix        # N s/m: Rayleigh (tube structure)
+    rayleigh: tuple[float, float, float]
+    drag_unit: sp.csr_matrix      # drag matrix of b = 1 N s/m^2 on every element, per element
+
+    @property
+    def n(self) -> int:
+        return self.free.size
+
+    def drag_matrix(self, drag) -> sp.csr_matrix:
+        """Linearised drag matrix (Eq. 7b) of the tube share for b per element, N s/m."""
+        return self._free(tube.distributed_matrix(TUBE_SHARE * np.asarray(drag, dtype=float), self.mesh))
+
+    def _free(self, a) -> sp.csr_matrix:
+        return sp.csr_matrix(a)[self.free][:, self.free]
+
+    def interpolation(self, x):
+        """Rows (n, 4) and weights (n, 4) of the tube displacement at x (pinned rows weigh 0)."""
+        dofs, w = self.mesh.interpolation(np.atleast_1d(np.asarray(x, dtype=float)))
+        rows = self.row[dofs]
+        return np.where(rows >= 0, rows, 0), np.where(rows >= 0, w, 0.0)
+
+    def operator(self, x) -> sp.csr_matrix:
+        rows, w = self.interpolation(x)
+        r = np.repeat(np.arange(rows.shape[0])[:, None], 4, axis=1)
+        return sp.csr_matrix((w.ravel(), (r.ravel(), rows.ravel())), shape=(rows.shape[0], self.n))
+
+
+def tube_system(model: Model, element_length: float) -> TubeSystem:
+    """Assemble the tube share (and the track's mass per metre on it) on a uniform mesh."""
+    t = model.tunnel
+    mesh = tube.tube_mesh(t, element_length)
+    k_t, m_t = tube.tube_matrices(t, mesh)
+    c_t, alpha, beta, f1 = tube.tube_damping(t, mesh, k_t, m_t)
+    ma = hydrodynamics.added_mass_per_length(model.hydro.added_mass_coefficient, model.sea.water_density,
+                                             t.outer_diameter)
+    ones = np.ones(mesh.n_elements)
+    mass = TUBE_SHARE * (m_t + tube.distributed_matrix(ma * ones, mesh)) \
+        + tube.distributed_matrix(model.track.mass_per_length * ones, mesh)
+    free = tube.free_dofs(mesh)
+    row = -np.ones(mesh.n_dofs, dtype=int)
+    row[free] = np.arange(free.size)
+
+    def restrict(a):
+        return sp.csr_matrix(a)[free][:, free].tocsr()
+
+    return TubeSystem(mesh=mesh, free=free, row=row, stiffness=restrict(TUBE_SHARE * k_t),
+                      mass=restrict(mass), damping=restrict(TUBE_SHARE * c_t), rayleigh=(alpha, beta, f1),
+                      drag_unit=restrict(tube.distributed_matrix(TUBE_SHARE * ones, mesh)))
+
+
+def _band(a: sp.spmatrix, half_bandwidth: int) -> np.ndarray:
+    """LAPACK general band storage ab[u + i - j, j] = a[i, j] with u = l = half_bandwidth."""
+    coo = sp.coo_matrix(a)
+    ab = np.zeros((2 * half_bandwidth + 1, a.shape[0]), dtype=complex)
+    ab[half_bandwidth + coo.row - coo.col, coo.col] = coo.data
+    return ab
+
+
+def steady_response(system: TubeSystem, damping: sp.spmatrix, loads: np.ndarray, omega: np.ndarray) -> np.ndarray:
+    """Complex amplitudes U (n, n_components), m, of the steady response to loads Q (n, n_components), N."""
+    coo = sp.coo_matrix(system.stiffness + system.mass + damping)
+    hb = int(np.max(np.abs(coo.row - coo.col)))
+    k, m, c = (_band(a, hb) for a in (system.stiffness, system.mass, damping))
+    out = np.empty((system.n, omega.size), dtype=complex)
+    for j, w in enumerate(omega):
+        out[:, j] = sla.solve_banded((hb, hb), k - w * w * m + 1j * w * c, loads[:, j], check_finite=False)
+    return out
+
+
+def window_average(theta: np.ndarray, t_from: float, t_to: float) -> np.ndarray:
+    """Time average of exp(i theta t) over [t_from, t_to] (theta in rad/s)."""
+    half = 0.5 * (t_to - t_from)
+    return np.exp(1j * theta * (t_from + half)) * np.sinc(theta * half / np.pi)
+
+
+def windowed_std(amplitudes: np.ndarray, omega: np.ndarray, t_from: float, t_to: float) -> np.ndarray:
+    """Standard deviation over [t_from, t_to] of x(t) = Re sum_k R_k e^{i w_k t}, per row of R.
+
+    Exact time averages: mean x = Re sum R_k E(w_k), mean x^2 = Re(R^T P R)/2 + Re(R^T Q conj R)/2
+    with P_kl = E(w_k + w_l), Q_kl = E(w_k - w_l) and E the window average of e^{i theta t}.
+    """
+    r = np.atleast_2d(amplitudes)
+    p = window_average(omega[:, None] + omega[None, :], t_from, t_to)
+    q = window_average(omega[:, None] - omega[None, :], t_from, t_to)
+    mean = (r @ window_average(omega, t_from, t_to)).real
+    square = 0.5 * np.einsum("ek,ek->e", r @ p, r).real + 0.5 * np.einsum("ek,ek->e", r @ q, r.conj()).real
+    return np.sqrt(np.maximum(square - mean**2, 0.0))
+
+
+@dataclass
+class WaveResponse:
+    """The tube's steady wave response with the drag linearisation that produced it."""
+
+    system: TubeSystem
+    field: WaveField
+    amplitudes: np.ndarray        # U (n, n_components), m, rows = free tube DOFs
+    drag: np.ndarray              # b per element, N s/m^2 (whole tube)
+    iterations: int
+    drag_change: float
+    history: list = field(default_factory=list)
+
+    def displacement(self, rows_or_operator, times) -> tuple[np.ndarray, np.ndarray]:
+        """Displacement and velocity (m, m/s), shape (n_out, n_times), at times (s since the waves started).
+
+        ``rows_or_operator``: row indices of the system, or a sparse operator (n_out, n).
+        """
+        amp = self.amplitudes
+        if sp.issparse(rows_or_operator):
+            amp = rows_or_operator @ amp
+        else:
+            amp = amp[np.asarray(rows_or_operator)]
+        times = np.asarray(times, dtype=float)
+        phasor = np.exp(1j * np.outer(self.field.omega, times))
+        u = (amp @ phasor).real
+        v = ((amp * (1j * self.field.omega)[None, :]) @ phasor).real
+        return u, v
+
+
+def wave_response(model: Model, system: TubeSystem, loads: WaveField, log=None) -> WaveResponse:
+    """Steady tube response to ``loads`` with the drag linearisation iterated (Eq. 4)."""
+    t = model.tunnel
+    n_el = system.mesh.n_elements
+    cd, rho, d = model.hydro.drag_coefficient, model.sea.water_density, t.outer_diameter
+    if loads.size == 0:
+        return WaveResponse(system, loads, np.zeros((system.n, 0), dtype=complex), np.zeros(n_el), 0, 0.0)
+    ci = hydrodynamics.inertia_force_coefficient(model.hydro.added_mass_coefficient, rho, d)
+    mesh = system.mesh
+    water = hydrodynamics.element_velocity_amplitudes(loads, mesh.midpoints, t.depth, t.water_depth)
+    at_mid = system.operator(mesh.midpoints)
+    sigma_u = hydrodynamics.velocity_std(loads, t.depth, t.water_depth)
+    drag = np.full(n_el, float(hydrodynamics.linearised_drag(cd, rho, d, sigma_u)))
+    window = (0.5 * model.run.pre_run, model.run.pre_run)
+
+    def respond(b):
+        q = hydrodynamics.load_amplitudes(loads, 0.0, mesh.element_length, n_el, b, ci, t.depth,
+                                          t.water_depth, share=TUBE_SHARE)[system.free]
+        return steady_response(system, system.damping + system.drag_matrix(b), q, loads.omega)
+
+    history = []
+    change = 0.0
+    for iteration in range(1, model.hydro.drag_max_iterations + 1):
+        amp = respond(drag)
+        if cd == 0:
+            return WaveResponse(system, loads, amp, drag, iteration, 0.0, history)
+        relative = water - (at_mid @ amp) * (1j * loads.omega)[None, :]
+        if window[1] > window[0]:
+            sigma = windowed_std(relative, loads.omega, *window)
+        else:  # no pre-run: the stationary value
+            sigma = np.sqrt(0.5 * np.sum(np.abs(relative) ** 2, axis=1))
+        new = hydrodynamics.linearised_drag(cd, rho, d, sigma)
+        change = float(np.max(np.abs(new - drag)) / max(np.max(np.abs(new)), 1e-300))
+        history.append(change)
+        if log:
+            log(f"drag linearisation {iteration}: b mean {new.mean():.4g} N s/m2, change {change:.2e}")
+        if change < model.hydro.drag_tolerance:
+            return WaveResponse(system, loads, amp, drag, iteration, change, history)
+        drag = new
+    # not converged: the response with the last b, as the passage of the reference uses it
+    return WaveResponse(system, loads, respond(drag), drag, model.hydro.drag_max_iterations, change, history)
