@@ -113,7 +113,7 @@ numerics:
     wave_grid_step: 0.05         # s, steady wave response sampled here, cubic Hermite in between
     rail_element_length: 0.2     # m, rail elements of the travelling track window
     tunnel_element_length: 5.0   # m, tube elements
-    track_margin: 10.0           # m, the track window reaches this far beyond the vehicle
+    track_margin: 5.0            # m, the track window reaches this far beyond the vehicle
 
 output:
   rate: 200.0                    # Hz, time series sampling (maxima use every solver step)

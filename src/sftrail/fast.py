@@ -118,11 +118,39 @@ def _profile(x, values, spacing, fade_length):
 
 
 @njit(cache=True, nogil=True)
+def _solve4(a, b, x):
+    """x = -a^-1 b for the 4 x 4 contact Jacobian, Gaussian elimination with partial pivoting
+    (a and b are overwritten)."""
+    n = 4
+    for c in range(n):
+        pivot = c
+        for r in range(c + 1, n):
+            if abs(a[r, c]) > abs(a[pivot, c]):
+                pivot = r
+        if pivot != c:
+            for k in range(n):
+                a[c, k], a[pivot, k] = a[pivot, k], a[c, k]
+            b[c], b[pivot] = b[pivot], b[c]
+        for r in range(c + 1, n):
+            f = a[r, c] / a[c, c]
+            for k in range(c, n):
+                a[r, k] -= f * a[c, k]
+            b[r] -= f * b[c]
+    for c in range(n - 1, -1, -1):
+        acc = b[c]
+        for k in range(c + 1, n):
+            acc -= a[c, k] * x[k]
+        x[c] = acc / a[c, c]
+    for c in range(n):
+        x[c] = -x[c]
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
 def _kernel(
     # time
     n_steps, dt, newmark, stride, speed, offsets,
     # window
-    w_factor, w_inv, wm_p, wm_i, wm_d, wc_p, wc_i, wc_d, rail_rows, ballast_rows, shift_source,
+    w_factor, w_inv, reach, wm_p, wm_i, wm_d, wc_p, wc_i, wc_d, rail_rows, ballast_rows, shift_source,
     rail_element, sleeper_spacing, margin, x_window0, subgrade_k, subgrade_c,
     u_w, v_w, a_w,
     # tube
@@ -154,6 +182,7 @@ def _kernel(
     f_last = f_static.copy()
     f_next = f_static.copy()
     swap = np.empty(nw)
+    train_points = np.zeros((max_sft.size, 4))
     rows = np.zeros((4, 4), dtype=np.int64)     # window rows (wheel, a), -1 if held
     wts = np.zeros((4, 4))
     t_rows = np.zeros((4, 4), dtype=np.int64)
@@ -169,6 +198,7 @@ def _kernel(
     gap = np.zeros(4)
     p = np.zeros(4)
     res = np.zeros(4)
+    dp = np.zeros(4)
     in_contact = np.ones(4, dtype=np.bool_)
     hmv = np.empty(10)
     hcv = np.empty(10)
@@ -214,6 +244,18 @@ def _kernel(
                 v_t1[i] = v_t[i] + tdt * 0.5 * (a_t[i] + acc)
                 a_t1[i] = acc
             t_interval0 = (step - 1) * dt
+            for k in range(n_points):
+                pu0 = pv0 = pu1 = pv1 = 0.0
+                for a in range(4):
+                    r = point_rows[k, a]
+                    pu0 += point_w[k, a] * u_t[r]
+                    pv0 += point_w[k, a] * v_t[r]
+                    pu1 += point_w[k, a] * u_t1[r]
+                    pv1 += point_w[k, a] * v_t1[r]
+                train_points[k, 0] = pu0
+                train_points[k, 1] = pv0
+                train_points[k, 2] = pu1
+                train_points[k, 3] = pv1
         theta_t = (t1 - t_interval0) / tau
         # wave grid position
         sg = (t1 - wave_t0) / wave_step
@@ -311,7 +353,7 @@ def _kernel(
                 kh = 1.5 * np.sqrt(dd) / hertz ** 1.5
                 for j in range(4):
                     jac[i, j] = (1.0 if i == j else 0.0) + kh * comp[i, j]
-            dp = -np.linalg.solve(jac, res)
+            _solve4(jac, res, dp)
             for i in range(4):
                 p[i] += dp[i]
             change = 0.0
@@ -347,7 +389,7 @@ def _kernel(
                 r = rows[i, a]
                 if r >= 0:
                     scale = p[i] * wts[i, a]
-                    for k in range(nw):
+                    for k in range(max(0, r - reach), min(nw, r + reach + 1)):
                         rhs[k] -= scale * w_inv[r, k]
         for k in range(nw):
             acc = a0 * (rhs[k] - u_w[k]) - a2 * v_w[k] - a3 * a_w[k]
@@ -384,9 +426,9 @@ def _kernel(
         for k in range(n_points):
             y = _cubic_in_time(theta_w, wave_step, wave_points_u[k, ig], wave_points_v[k, ig],
                                wave_points_u[k, ig + 1], wave_points_v[k, ig + 1])
-            for a in range(4):
-                r = point_rows[k, a]
-                y += point_w[k, a] * _cubic_in_time(theta_t, tau, u_t[r], v_t[r], u_t1[r], v_t1[r])
+            if has_tube:
+                y += _cubic_in_time(theta_t, tau, train_points[k, 0], train_points[k, 1],
+                                    train_points[k, 2], train_points[k, 3])
             if abs(y) > max_sft[k]:
                 max_sft[k] = abs(y)
             if step % stride == 0:
@@ -429,6 +471,15 @@ def _kernel(
     return OK
 
 
+def _reach(inverse: np.ndarray, tolerance: float = 1e-17) -> int:
+    """Half-width beyond which every row of A^-1 is below ``tolerance`` of its diagonal: the
+    response to a unit wheel load dies out within a few bays of the wheel (round-off level)."""
+    n = inverse.shape[0]
+    offset = np.abs(np.arange(n)[:, None] - np.arange(n)[None, :])
+    big = np.abs(inverse) > tolerance * np.abs(np.diag(inverse))[:, None]
+    return int(offset[big].max())
+
+
 def _newmark_vector(nm: Newmark) -> np.ndarray:
     return np.array([nm.a0, nm.a1, nm.a2, nm.a3, nm.a4, nm.a5, nm.dt])
 
@@ -457,6 +508,7 @@ def passage(model: Model, exc: Excitation, log=None) -> FastRun:
     w_eff = nm.effective(win.stiffness, win.damping, win.mass)
     w_chol = BandedCholesky(w_eff)
     w_inv = np.ascontiguousarray(w_chol.solve(np.eye(win.n)))
+    reach = _reach(w_inv)
     s = model.track.sleeper_spacing
     x_window0 = np.floor((offsets[3] - fast.track_margin) / s + 1e-9) * s
 
@@ -538,7 +590,7 @@ def passage(model: Model, exc: Excitation, log=None) -> FastRun:
     wm, wc = _csr(win.mass), _csr(win.damping)
     status = _kernel(
         n_steps, dt, _newmark_vector(nm), stride, speed, offsets.astype(float),
-        w_chol.factor, w_inv, *wm, *wc, win.rail_rows.astype(np.int64), win.ballast_rows.astype(np.int64),
+        w_chol.factor, w_inv, reach, *wm, *wc, win.rail_rows.astype(np.int64), win.ballast_rows.astype(np.int64),
         win.shift_source.astype(np.int64), float(win.mesh.element_length), float(s), float(fast.track_margin),
         float(x_window0), float(model.track.subgrade_stiffness), float(model.track.subgrade_damping),
         u_w, v_w, a_w,

@@ -29,16 +29,26 @@ def _peak_shape(f, fp, gamma, sigma_below, sigma_above):
     return gamma ** np.exp(-((f - fp) ** 2) / (2.0 * sigma**2 * fp**2))
 
 
+GAUSS_ORDER = 48   # Gauss-Legendre points per piece of the normalisation integral
+
+
 @lru_cache(maxsize=64)
 def _jonswap_scale(gamma: float, sigma_below: float, sigma_above: float) -> float:
-    """Factor making the peak-enhanced PM shape integrate to Hs^2/16 (in units fp = 1, Hs = 1)."""
-    def shape(f):
-        return pierson_moskowitz(f, 1.0, 1.0) * _peak_shape(f, 1.0, gamma, sigma_below, sigma_above)
+    """Factor making the peak-enhanced PM shape integrate to Hs^2/16 (in units fp = 1, Hs = 1).
 
-    from scipy import integrate  # imported here: only the first call of a process pays for it
-
-    pieces = [(0.0, 0.5), (0.5, 1.0), (1.0, 2.0), (2.0, 10.0), (10.0, np.inf)]
-    m0 = sum(integrate.quad(shape, a, b, limit=200, epsabs=0, epsrel=1e-12)[0] for a, b in pieces)
+    Gauss-Legendre on pieces that resolve the peak (width sigma) and the PM flank; beyond
+    f = 40 fp the shape is 5/16 f^-5 to 1e-6, integrated in closed form. No scipy.integrate:
+    its import alone costs half a second per run.
+    """
+    x, w = np.polynomial.legendre.leggauss(GAUSS_ORDER)
+    edges = np.array([0.0, 0.4, 0.7, 0.85, 0.95, 1.0, 1.05, 1.15, 1.3, 1.6, 2.2, 4.0, 10.0, 40.0])
+    m0 = 0.0
+    for a, b in zip(edges[:-1], edges[1:]):
+        f = 0.5 * (b - a) * x + 0.5 * (a + b)
+        shape = pierson_moskowitz(f, 1.0, 1.0) * _peak_shape(f, 1.0, gamma, sigma_below, sigma_above)
+        m0 += 0.5 * (b - a) * float(w @ shape)
+    top = edges[-1]
+    m0 += 5.0 / 16.0 * top**-4 / 4.0   # tail: exp(-1.25 f^-4) - 1 < 1e-6 and gamma^r = 1 there
     return (1.0 / 16.0) / m0
 
 
