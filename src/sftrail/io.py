@@ -4,6 +4,10 @@ Every file carries the package version, the git commit of the source tree when t
 a SHA-256 of the resolved configuration and the configuration itself, every parameter of the
 model (SI) and the seed. Files are written to a temporary name in the target directory and
 renamed when complete, so a crash or a kill never leaves a partial file under the real name.
+
+Datasets are written with the netCDF4 library directly: a run is a few dozen variables, and
+importing xarray (with pandas) would cost a run more than its whole passage; readers open the
+files with xarray as usual.
 """
 
 from __future__ import annotations
@@ -16,8 +20,9 @@ import tempfile
 from datetime import datetime, timezone
 from pathlib import Path
 
+from dataclasses import dataclass, field
+
 import numpy as np
-import xarray as xr
 
 from . import __version__
 from .config import config_hash
@@ -55,24 +60,82 @@ def provenance(model: Model, command: str) -> dict:
     return attrs
 
 
-def variable(dims, data, units: str, long_name: str, **attrs) -> xr.Variable:
-    return xr.Variable(dims, np.asarray(data), attrs={"units": units, "long_name": long_name, **attrs})
+@dataclass
+class Variable:
+    dims: tuple
+    data: np.ndarray
+    attrs: dict
 
 
-def write(ds: xr.Dataset, path: str | Path, compression_level: int = 4) -> Path:
-    """Write ``ds`` to ``path`` atomically (temporary file in the same directory, then rename)."""
+@dataclass
+class Dataset:
+    """Variables and coordinates (name -> Variable) and global attributes, as written to NetCDF."""
+
+    data_vars: dict
+    coords: dict
+    attrs: dict = field(default_factory=dict)
+
+    @property
+    def variables(self) -> dict:
+        return {**self.coords, **self.data_vars}
+
+
+def variable(dims, data, units: str, long_name: str, **attrs) -> Variable:
+    return Variable(tuple(dims), np.asarray(data), {"units": units, "long_name": long_name, **attrs})
+
+
+def _attribute(value):
+    if isinstance(value, bool):
+        return int(value)
+    if isinstance(value, (list, tuple)):
+        return np.asarray(value)
+    return value
+
+
+def write(ds: Dataset, path: str | Path, compression_level: int = 4) -> Path:
+    """Write ``ds`` to ``path`` atomically (temporary file in the same directory, then rename).
+
+    Time series are stored as float32 (7 significant digits: ample for mm-scale responses and
+    plots), everything else as float64 or int64; arrays are zlib-compressed.
+    """
+    import netCDF4
+
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    encoding = {}
-    for name, var in ds.variables.items():
-        enc = {"zlib": compression_level > 0, "complevel": compression_level} if var.ndim else {}
-        if var.ndim and "time" in var.dims and name != "time" and np.issubdtype(var.dtype, np.floating):
-            enc["dtype"] = TIME_SERIES_DTYPE
-        encoding[name] = enc
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".part", dir=path.parent)
     os.close(fd)
     try:
-        ds.to_netcdf(tmp, engine="netcdf4", encoding=encoding)
+        with netCDF4.Dataset(tmp, "w", format="NETCDF4") as nc:
+            sizes = {}
+            for var in ds.variables.values():
+                for dim, n in zip(var.dims, var.data.shape):
+                    if sizes.setdefault(dim, n) != n:
+                        raise ValueError(f"dimension {dim} has sizes {sizes[dim]} and {n}")
+            for dim, n in sizes.items():
+                nc.createDimension(dim, n)
+            for name, var in ds.variables.items():
+                data = var.data
+                if data.dtype == bool:
+                    data = data.astype(np.int8)
+                if np.issubdtype(data.dtype, np.floating):
+                    series = "time" in var.dims and name != "time"
+                    dtype = TIME_SERIES_DTYPE if series else "f8"
+                elif np.issubdtype(data.dtype, np.integer):
+                    dtype = "i8"
+                else:
+                    raise TypeError(f"variable {name} has unsupported dtype {data.dtype}")
+                compress = bool(var.dims) and compression_level > 0
+                out = nc.createVariable(name, dtype, var.dims, zlib=compress,
+                                        complevel=compression_level if compress else 4)
+                attrs = dict(var.attrs)
+                # non-dimension coordinates (e.g. element_x) are named by the CF attribute
+                aux = [c for c, cv in ds.coords.items() if c not in cv.dims and name in ds.data_vars
+                       and set(cv.dims) <= set(var.dims)]
+                if aux:
+                    attrs["coordinates"] = " ".join(aux)
+                out.setncatts({k: _attribute(v) for k, v in attrs.items()})
+                out[...] = data
+            nc.setncatts({k: _attribute(v) for k, v in ds.attrs.items()})
         os.replace(tmp, path)
     except BaseException:
         with contextlib.suppress(OSError):

@@ -1,4 +1,4 @@
-"""The three products of the command line as xarray datasets: a run, a modal analysis, a sea."""
+"""The three products of the command line as datasets (``io.Dataset``): a run, a modal analysis, a sea."""
 
 from __future__ import annotations
 
@@ -6,7 +6,6 @@ import time as clock
 from dataclasses import dataclass
 
 import numpy as np
-import xarray as xr
 
 from . import fast, io, solver, waves
 from .params import KMH, Model
@@ -61,7 +60,7 @@ def _fast(model: Model, exc, log) -> _Solution:
                      waves.iterations, waves.drag_change)
 
 
-def simulate(model: Model, log=None) -> xr.Dataset:
+def simulate(model: Model, log=None) -> io.Dataset:
     """Run the pre-run and the passage (or the no-train record) and describe the result."""
     started = clock.perf_counter()
     exc = solver.excitation(model)
@@ -107,7 +106,7 @@ def simulate(model: Model, log=None) -> xr.Dataset:
         coords["element_x"] = v(("element",), sol.element_x, "m", "tube element midpoint")
         data["drag_linearised"] = v(("element",), sol.drag, "N s m-2",
                                     "linearised drag coefficient b per metre of the whole tube (Eq. 4)")
-    ds = xr.Dataset(data, coords=coords)
+    ds = io.Dataset(data, coords)
     ds.attrs.update(io.provenance(model, "simulate"))
     ds.attrs.update(factors(model))
     alpha, beta, f1 = sol.rayleigh
@@ -137,10 +136,10 @@ def factors(model: Model) -> dict:
     }
 
 
-def modes(model: Model, count: int, wet: bool) -> xr.Dataset:
+def modes(model: Model, count: int, wet: bool) -> io.Dataset:
     freqs, x, shapes, structure = solver.modes(model, count, wet)
     v = io.variable
-    ds = xr.Dataset(
+    ds = io.Dataset(
         {"frequency": v(("mode",), freqs, "Hz", f"natural frequency ({'wet' if wet else 'dry'})"),
          "shape": v(("mode", "x"), shapes, "1", "tube mode shape, largest displacement +1")},
         coords={"mode": v(("mode",), np.arange(1, freqs.size + 1), "1", "mode number"),
@@ -151,7 +150,7 @@ def modes(model: Model, count: int, wet: bool) -> xr.Dataset:
     return ds
 
 
-def sea(model: Model, duration: float, segment: float) -> xr.Dataset:
+def sea(model: Model, duration: float, segment: float) -> io.Dataset:
     """A wave elevation record at the tunnel entrance, its Welch PSD and the target spectrum."""
     exc = solver.excitation(model)
     rate = model.output.wave_rate
@@ -166,7 +165,7 @@ def sea(model: Model, duration: float, segment: float) -> xr.Dataset:
     else:
         target = np.zeros_like(f)
     v = io.variable
-    ds = xr.Dataset(
+    ds = io.Dataset(
         {"elevation": v(("time",), eta, "m", "sea surface elevation at the tunnel entrance"),
          "psd": v(("frequency",), psd, "m2 Hz-1", "one-sided PSD of the elevation record (Welch, Hann)"),
          "psd_target": v(("frequency",), target, "m2 Hz-1", "target spectrum over the simulated band")},
