@@ -107,3 +107,18 @@ def test_land_passage_converges_to_the_reference_as_the_window_grows(tmp_path):
     assert gaps[0] < 2e-3 * p0
     np.testing.assert_allclose(f.max_carbody_acceleration, reference.max_carbody_acceleration, rtol=1e-4)
     np.testing.assert_allclose(f.max_carbody_displacement, reference.max_carbody_displacement, rtol=1e-4)
+
+
+@pytest.mark.parametrize("wet", [False, True])
+def test_tube_with_track_mass_has_the_modes_of_tube_and_track(tmp_path, wet):
+    """Below a few hertz the track moves with the tube: carrying it as mass (fast) gives the
+    natural frequencies of the tube with the whole dynamic track on it (reference)."""
+    freqs = {}
+    for solver in ("fast", "reference"):
+        out = tmp_path / f"{solver}.nc"
+        run_cli("modes", "-o", str(out), "--mooring-spacing", "100", "--count", "8", "-q", "--solver", solver,
+                *(["--wet"] if wet else []), "--set", "numerics.reference.tunnel_element_length=5",
+                "--set", "numerics.reference.rail_element_length=0.6", check=True)
+        with xr.open_dataset(out) as ds:
+            freqs[solver] = ds.frequency.values
+    np.testing.assert_allclose(freqs["fast"], freqs["reference"], rtol=1e-5)

@@ -73,6 +73,7 @@ def parser() -> Parser:
     m.add_argument("--count", default="10", help="number of modes (default 10)")
     m.add_argument("--wet", action="store_true", help="include the added mass of the water")
     m.add_argument("--length", help="m, tunnel length")
+    m.add_argument("--solver", help="fast (default: tube with the track's mass) or reference (whole track)")
 
     w = sub.add_parser("waves", help="a wave elevation record and its spectrum to NetCDF")
     _common(w)
@@ -141,6 +142,8 @@ def resolve(args) -> Model:
         _assign(cfg, "tunnel.mooring_spacing", args.mooring_spacing, "--mooring-spacing", given)
         if args.length is not None:
             _assign(cfg, "tunnel.length", args.length, "--length", given)
+        if args.solver is not None:
+            _assign(cfg, "numerics.solver", args.solver, "--solver", given)
     elif args.command == "waves":
         if args.duration is not None:
             _assign(cfg, "run.duration", args.duration, "--duration", given)

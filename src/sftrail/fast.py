@@ -183,6 +183,12 @@ def _kernel(
     f_next = f_static.copy()
     swap = np.empty(nw)
     train_points = np.zeros((max_sft.size, 4))
+    load_rows = np.zeros(16, dtype=np.int64)
+    load_scale = np.zeros(16)
+    sleeper_rows = np.zeros((ballast_rows.size, 4), dtype=np.int64)
+    sleeper_w = np.zeros((ballast_rows.size, 4))
+    sleeper_on = np.zeros(ballast_rows.size, dtype=np.bool_)
+    moved = True
     rows = np.zeros((4, 4), dtype=np.int64)     # window rows (wheel, a), -1 if held
     wts = np.zeros((4, 4))
     t_rows = np.zeros((4, 4), dtype=np.int64)
@@ -384,18 +390,26 @@ def _kernel(
             p[i] = res[i]
 
         # ---- finish the step: window, vehicle, Newmark updates
+        n_loads = 0
+        lo, hi = nw, 0
         for i in range(4):
             for a in range(4):
                 r = rows[i, a]
                 if r >= 0:
-                    scale = p[i] * wts[i, a]
-                    for k in range(max(0, r - reach), min(nw, r + reach + 1)):
-                        rhs[k] -= scale * w_inv[r, k]
+                    load_rows[n_loads] = r
+                    load_scale[n_loads] = p[i] * wts[i, a]
+                    n_loads += 1
+                    lo = min(lo, max(0, r - reach))
+                    hi = max(hi, min(nw, r + reach + 1))
         for k in range(nw):
-            acc = a0 * (rhs[k] - u_w[k]) - a2 * v_w[k] - a3 * a_w[k]
+            uk = rhs[k]
+            if lo <= k < hi:
+                for q_ in range(n_loads):
+                    uk -= load_scale[q_] * w_inv[load_rows[q_], k]
+            acc = a0 * (uk - u_w[k]) - a2 * v_w[k] - a3 * a_w[k]
             v_w[k] = v_w[k] + dt * 0.5 * (a_w[k] + acc)
             a_w[k] = acc
-            u_w[k] = rhs[k]
+            u_w[k] = uk
         for k in range(10):
             acc = q0[k]
             for j in range(4):
@@ -411,13 +425,17 @@ def _kernel(
 
         # ---- subgrade forces on the tube, averaged over the tube step
         if has_tube:
+            if moved:  # the sleepers' places on the tube change only when the window moves
+                for j in range(n_sleepers):
+                    sleeper_on[j] = _tube_weights(x_window + j * sleeper_spacing, t_element, t_elements, t_row,
+                                                  sleeper_rows[j], sleeper_w[j])
+                moved = False
             for j in range(n_sleepers):
-                xs = x_window + j * sleeper_spacing
-                if _tube_weights(xs, t_element, t_elements, t_row, tr, tw):
+                if sleeper_on[j]:
                     r = ballast_rows[j]
                     f = subgrade_k * u_w[r] + subgrade_c * v_w[r]
                     for a in range(4):
-                        f_acc[tr[a]] += tw[a] * f
+                        f_acc[sleeper_rows[j, a]] += sleeper_w[j, a] * f
 
         # ---- maxima at every step, records at the output rate
         zc = q[0] - carbody0
@@ -455,6 +473,7 @@ def _kernel(
         x_last = offsets[3] + speed * t1
         if x_last - margin >= x_window + sleeper_spacing:
             x_window += sleeper_spacing
+            moved = True
             for arr in (u_w, v_w, a_w):
                 for k in range(nw):
                     src = shift_source[k]

@@ -41,7 +41,7 @@ class TubeSystem:
     mass: sp.csr_matrix           # kg: tube + added mass + track
     damping: sp.csr_matrix        # N s/m: Rayleigh (tube structure)
     rayleigh: tuple[float, float, float]
-    drag_unit: sp.csr_matrix      # drag matrix of b = 1 N s/m^2 on every element, per element
+    added_mass: sp.csr_matrix     # kg: the hydrodynamic part of ``mass``
 
     @property
     def n(self) -> int:
@@ -75,8 +75,8 @@ def tube_system(model: Model, element_length: float) -> TubeSystem:
     ma = hydrodynamics.added_mass_per_length(model.hydro.added_mass_coefficient, model.sea.water_density,
                                              t.outer_diameter)
     ones = np.ones(mesh.n_elements)
-    mass = TUBE_SHARE * (m_t + tube.distributed_matrix(ma * ones, mesh)) \
-        + tube.distributed_matrix(model.track.mass_per_length * ones, mesh)
+    added = TUBE_SHARE * tube.distributed_matrix(ma * ones, mesh)
+    mass = TUBE_SHARE * m_t + added + tube.distributed_matrix(model.track.mass_per_length * ones, mesh)
     free = tube.free_dofs(mesh)
     row = -np.ones(mesh.n_dofs, dtype=int)
     row[free] = np.arange(free.size)
@@ -86,7 +86,18 @@ def tube_system(model: Model, element_length: float) -> TubeSystem:
 
     return TubeSystem(mesh=mesh, free=free, row=row, stiffness=restrict(TUBE_SHARE * k_t),
                       mass=restrict(mass), damping=restrict(TUBE_SHARE * c_t), rayleigh=(alpha, beta, f1),
-                      drag_unit=restrict(tube.distributed_matrix(TUBE_SHARE * ones, mesh)))
+                      added_mass=restrict(added))
+
+
+def modes(system: TubeSystem, count: int, wet: bool):
+    """Natural frequencies (Hz) and mode shapes (at the tube nodes, largest +1) of the tube
+    with the track's mass, dry or with the added mass of the water."""
+    m = system.mass if wet else system.mass - system.added_mass
+    freqs, vecs = tube.natural_frequencies(system.stiffness, m, count)
+    x = system.mesh.nodes
+    shapes = (system.operator(x) @ vecs).T
+    scale = shapes[np.arange(shapes.shape[0]), np.argmax(np.abs(shapes), axis=1)]
+    return freqs, x, shapes / scale[:, None]
 
 
 def _band(a: sp.spmatrix, half_bandwidth: int) -> np.ndarray:

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import fast, io, solver, waves
+from . import fast, frequency_response, io, solver, waves
 from .params import KMH, Model
 from .structure import build
 
@@ -137,7 +137,15 @@ def factors(model: Model) -> dict:
 
 
 def modes(model: Model, count: int, wet: bool) -> io.Dataset:
-    freqs, x, shapes, structure = solver.modes(model, count, wet)
+    """Modes of the track-tube structure: the tube with the track's mass on it (fast solver's
+    discretisation) or the whole track on the tube (reference)."""
+    if model.numerics.solver == "fast":
+        system = frequency_response.tube_system(model, model.numerics.fast.tunnel_element_length)
+        freqs, x, shapes = frequency_response.modes(system, count, wet)
+        dofs = system.n
+    else:
+        freqs, x, shapes, structure = solver.modes(model, count, wet)
+        dofs = structure.n
     v = io.variable
     ds = io.Dataset(
         {"frequency": v(("mode",), freqs, "Hz", f"natural frequency ({'wet' if wet else 'dry'})"),
@@ -146,7 +154,7 @@ def modes(model: Model, count: int, wet: bool) -> io.Dataset:
                 "x": v(("x",), x, "m", "position along the tunnel")},
     )
     ds.attrs.update(io.provenance(model, "modes"))
-    ds.attrs.update({"wet": int(wet), "structure_dofs": structure.n})
+    ds.attrs.update({"wet": int(wet), "structure_dofs": dofs, "solver": model.numerics.solver})
     return ds
 
 
