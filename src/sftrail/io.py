@@ -92,53 +92,74 @@ def _attribute(value):
     return value
 
 
-def write(ds: Dataset, path: str | Path, compression_level: int = 4) -> Path:
-    """Write ``ds`` to ``path`` atomically (temporary file in the same directory, then rename).
+def write(ds, path: str | Path, compression_level: int = 4) -> Path:
+    """Write ``ds`` (an ``io.Dataset``, or an xarray Dataset such as an aggregate) to ``path``
+    atomically: a temporary file in the same directory, renamed when complete.
 
     Time series are stored as float32 (7 significant digits: ample for mm-scale responses and
-    plots), everything else as float64 or int64; arrays are zlib-compressed.
+    plots), everything else at full precision; arrays are zlib-compressed.
     """
-    import netCDF4
-
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".part", dir=path.parent)
     os.close(fd)
     try:
-        with netCDF4.Dataset(tmp, "w", format="NETCDF4") as nc:
-            sizes = {}
-            for var in ds.variables.values():
-                for dim, n in zip(var.dims, var.data.shape):
-                    if sizes.setdefault(dim, n) != n:
-                        raise ValueError(f"dimension {dim} has sizes {sizes[dim]} and {n}")
-            for dim, n in sizes.items():
-                nc.createDimension(dim, n)
-            for name, var in ds.variables.items():
-                data = var.data
-                if data.dtype == bool:
-                    data = data.astype(np.int8)
-                if np.issubdtype(data.dtype, np.floating):
-                    series = "time" in var.dims and name != "time"
-                    dtype = TIME_SERIES_DTYPE if series else "f8"
-                elif np.issubdtype(data.dtype, np.integer):
-                    dtype = "i8"
-                else:
-                    raise TypeError(f"variable {name} has unsupported dtype {data.dtype}")
-                compress = bool(var.dims) and compression_level > 0
-                out = nc.createVariable(name, dtype, var.dims, zlib=compress,
-                                        complevel=compression_level if compress else 4)
-                attrs = dict(var.attrs)
-                # non-dimension coordinates (e.g. element_x) are named by the CF attribute
-                aux = [c for c, cv in ds.coords.items() if c not in cv.dims and name in ds.data_vars
-                       and set(cv.dims) <= set(var.dims)]
-                if aux:
-                    attrs["coordinates"] = " ".join(aux)
-                out.setncatts({k: _attribute(v) for k, v in attrs.items()})
-                out[...] = data
-            nc.setncatts({k: _attribute(v) for k, v in ds.attrs.items()})
+        if isinstance(ds, Dataset):
+            _write_netcdf4(ds, tmp, compression_level)
+        else:
+            _write_xarray(ds, tmp, compression_level)
         os.replace(tmp, path)
     except BaseException:
         with contextlib.suppress(OSError):
             os.unlink(tmp)
         raise
     return path
+
+
+def _is_series(name: str, dims, dtype) -> bool:
+    return "time" in dims and name != "time" and np.issubdtype(dtype, np.floating)
+
+
+def _write_xarray(ds, tmp: str, compression_level: int) -> None:
+    encoding = {}
+    for name, var in ds.variables.items():
+        enc = {"zlib": compression_level > 0, "complevel": compression_level} if var.ndim else {}
+        if var.ndim and _is_series(name, var.dims, var.dtype):
+            enc["dtype"] = TIME_SERIES_DTYPE
+        encoding[name] = enc
+    ds.to_netcdf(tmp, engine="netcdf4", encoding=encoding)
+
+
+def _write_netcdf4(ds: Dataset, tmp: str, compression_level: int) -> None:
+    import netCDF4
+
+    with netCDF4.Dataset(tmp, "w", format="NETCDF4") as nc:
+        sizes = {}
+        for var in ds.variables.values():
+            for dim, n in zip(var.dims, var.data.shape):
+                if sizes.setdefault(dim, n) != n:
+                    raise ValueError(f"dimension {dim} has sizes {sizes[dim]} and {n}")
+        for dim, n in sizes.items():
+            nc.createDimension(dim, n)
+        for name, var in ds.variables.items():
+            data = var.data
+            if data.dtype == bool:
+                data = data.astype(np.int8)
+            if np.issubdtype(data.dtype, np.floating):
+                dtype = TIME_SERIES_DTYPE if _is_series(name, var.dims, data.dtype) else "f8"
+            elif np.issubdtype(data.dtype, np.integer):
+                dtype = "i8"
+            else:
+                raise TypeError(f"variable {name} has unsupported dtype {data.dtype}")
+            compress = bool(var.dims) and compression_level > 0
+            out = nc.createVariable(name, dtype, var.dims, zlib=compress,
+                                    complevel=compression_level if compress else 4)
+            attrs = dict(var.attrs)
+            # non-dimension coordinates (e.g. element_x) are named by the CF attribute
+            aux = [c for c, cv in ds.coords.items() if c not in cv.dims and name in ds.data_vars
+                   and set(cv.dims) <= set(var.dims)]
+            if aux:
+                attrs["coordinates"] = " ".join(aux)
+            out.setncatts({k: _attribute(v) for k, v in attrs.items()})
+            out[...] = data
+        nc.setncatts({k: _attribute(v) for k, v in ds.attrs.items()})

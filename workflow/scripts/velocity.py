@@ -4,7 +4,6 @@ import sys
 from pathlib import Path
 
 import numpy as np
-import xarray as xr
 
 from sftrail import io, solver
 from sftrail.config import load_config
@@ -27,7 +26,7 @@ with logged(snakemake) as log:
     phase_x = np.exp(-1j * np.outer(x, field.kappa))                  # (x, k)
     phase_t = np.exp(1j * np.outer(field.omega, t + model.run.pre_run))  # (k, t)
     u = ((phase_x * amplitude) @ phase_t).real.T                      # (t, x)
-    ds = xr.Dataset(
+    ds = io.Dataset(
         {"velocity": io.variable(("time", "x"), u, "m s-1", "vertical particle velocity at the tube axis")},
         coords={"time": io.variable(("time",), t, "s", "time after the pre-run"),
                 "x": io.variable(("x",), x, "m", "position along the tunnel")},
