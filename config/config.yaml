@@ -99,6 +99,7 @@ numerics:
   solver: fast                   # fast | reference (docs/model.md): same model, other discretisation
   contact_tolerance: 1.0e-10     # m, paper Eq. 20
   contact_max_iterations: 50
+  divergence_limit: 1.0          # m: a vehicle displacement beyond this stops the run as diverged
   reference:                     # the paper's discretisation, unchanged
     time_step: 1.0e-4            # s, passage (paper: 1e-4)
     pre_run_time_step: 0.05      # s, pre-run without the vehicle (sub-hertz content)

@@ -11,6 +11,8 @@ import argparse
 import sys
 import time
 
+import numpy as np
+
 from . import __version__
 from .config import ConfigError, load_config, set_value
 from .params import Model
@@ -207,6 +209,10 @@ def main(argv=None) -> int:
     except SimulationError as exc:
         print(f"sftrail: error: {exc}", file=sys.stderr)
         return exc.exit_code
+    except np.linalg.LinAlgError as exc:  # e.g. a stiffness so large the factorisation fails
+        print(f"sftrail: error: the system matrix could not be factorised ({exc}); check the model's "
+              f"stiffnesses and masses", file=sys.stderr)
+        return SimulationError.exit_code
     if log:
         log(f"wrote {args.output} in {time.perf_counter() - started:.1f} s")
     return 0

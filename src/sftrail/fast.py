@@ -37,7 +37,7 @@ from .solver import ContactConvergenceError, Excitation, NumericalError, Passage
 from .window import TrackWindow, bays_needed, track_window
 
 # kernel status codes
-OK, CONTACT_FAILED, NON_FINITE = 0, 1, 2
+OK, CONTACT_FAILED, NON_FINITE, DIVERGED = 0, 1, 2, 3
 
 
 @dataclass
@@ -158,7 +158,7 @@ def _kernel(
     t_element, t_elements, t_row, u_t, v_t, a_t, f_static,
     wave_u, wave_v, wave_t0, wave_step, point_rows, point_w, wave_points_u, wave_points_v,
     # vehicle and contact
-    av_inv, hq, v_mass, v_damp, gravity_load, q, qd, qdd, force, hertz, tol, max_iterations,
+    av_inv, hq, v_mass, v_damp, gravity_load, q, qd, qdd, force, hertz, tol, max_iterations, limit,
     profile_values, profile_spacing, fade_length,
     # records
     rec_t, rec_zc, rec_ac, rec_sft, rec_zw, rec_p, max_sft, p_max, p_min, loss_steps, loss_events, summary,
@@ -207,6 +207,7 @@ def _kernel(
     dp = np.zeros(4)
     in_contact = np.ones(4, dtype=np.bool_)
     hmv = np.empty(10)
+    q_start = q.copy()
     hcv = np.empty(10)
     rv = np.empty(10)
     q0 = np.empty(10)
@@ -422,6 +423,11 @@ def _kernel(
             q[k] = q1[k]
         for i in range(4):
             force[i] = p[i]
+        for k in (0, 2, 4, 6, 7, 8, 9):  # bounce DOFs (m) from their static place; pitch is in radians
+            if not abs(q[k] - q_start[k]) <= limit:   # also catches NaN
+                summary[1] = t1
+                summary[2] = q[k] - q_start[k]
+                return DIVERGED
 
         # ---- subgrade forces on the tube, averaged over the tube step
         if has_tube:
@@ -621,6 +627,7 @@ def passage(model: Model, exc: Excitation, log=None) -> FastRun:
         np.ascontiguousarray(wave_pv),
         av_inv, hq, np.diag(vm.mass).copy(), np.ascontiguousarray(vm.damping), vm.gravity_load.copy(),
         q, qd, qdd, force, float(g_hertz), float(num.contact_tolerance), int(num.contact_max_iterations),
+        float(num.divergence_limit),
         exc.profile.values, float(exc.profile.spacing), float(exc.profile.fade_in_length),
         rec_t, rec_zc, rec_ac, rec_sft, rec_zw, rec_p, max_sft, p_max, p_min, loss_steps, loss_events, summary,
     )
@@ -628,6 +635,9 @@ def passage(model: Model, exc: Excitation, log=None) -> FastRun:
         raise ContactConvergenceError(
             f"contact iteration did not reach {num.contact_tolerance:g} m in {num.contact_max_iterations} "
             f"iterations at t = {summary[1]:.5f} s (last change {summary[2]:.3g} m)")
+    if status == DIVERGED:
+        raise NumericalError(f"the run diverged: a vehicle displacement of {summary[2]:.3g} m (from its static place) at t = {summary[1]:.4f} s "
+                             f"exceeds numerics.divergence_limit = {num.divergence_limit:g} m")
     if status == NON_FINITE:
         raise NumericalError(f"response became non-finite by t = {summary[1]:.4f} s")
     res = Passage(

@@ -182,6 +182,7 @@ class Numerics:
     solver: str                   # 'fast' or 'reference'
     contact_tolerance: float      # m, Eq. 20
     contact_max_iterations: int
+    divergence_limit: float       # m, |vehicle displacement| that stops a run as diverged
     reference: ReferenceNumerics
     fast: FastNumerics
 
@@ -440,6 +441,7 @@ def _numerics(cfg):
         solver=choice(cfg, "numerics.solver", SOLVERS),
         contact_tolerance=number(cfg, "numerics.contact_tolerance", positive=True),
         contact_max_iterations=number(cfg, "numerics.contact_max_iterations", minimum=1, integer=True),
+        divergence_limit=number(cfg, "numerics.divergence_limit", positive=True),
         reference=reference, fast=fast_numerics,
     )
 

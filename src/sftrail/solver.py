@@ -278,6 +278,7 @@ def passage(model: Model, structure: Structure, exc: Excitation, pre: PreRun, lo
     q = vehicle.static_state(vm, rail0 + exc.profile(offsets) - delta0)
     qd, qdd = np.zeros(vehicle.N_DOF), np.zeros(vehicle.N_DOF)
     carbody0 = q[vehicle.CARBODY_BOUNCE]
+    q_start = q.copy()
     av_inv = np.linalg.inv(nm.effective(vm.stiffness, vm.damping, vm.mass))
     hq = av_inv[:, vehicle.WHEEL_DOFS]                     # wheel forces -> vehicle displacements
     h = hq[vehicle.WHEEL_DOFS]                              # wheel compliance, m/N
@@ -380,6 +381,10 @@ def passage(model: Model, structure: Structure, exc: Excitation, pre: PreRun, lo
                 record(step // stride, t1)
         if not (np.all(np.isfinite(u)) and np.all(np.isfinite(q))):
             raise NumericalError(f"response became non-finite at t = {times[-1]:.4f} s")
+        bounce = np.abs((q - q_start)[[0, 2, 4, 6, 7, 8, 9]])  # from the static place
+        if bounce.max() > num.divergence_limit:
+            raise NumericalError(f"the run diverged: a vehicle displacement of {bounce.max():.3g} m by "
+                                 f"t = {times[-1]:.4f} s exceeds numerics.divergence_limit = {num.divergence_limit:g} m")
         if log:
             elapsed = clock.perf_counter() - started
             log(f"passage t = {times[-1]:.2f} / {duration:.2f} s ({elapsed:.0f} s elapsed)")
