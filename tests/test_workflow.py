@@ -1,10 +1,13 @@
 """The Snakemake study end to end: the quick study through the real Snakemake, in a copy of the
 workflow in a temporary directory; then reruns, incremental changes and invalid configs."""
 
+import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -109,6 +112,44 @@ def test_paper_study_lists_its_runs_and_figures():
     jobs = planned(proc)
     assert jobs["simulate"] == 468 or "Nothing" in proc.stdout
     assert jobs["figure"] == 21
+
+
+def test_factorial_dag_builds(tmp_path):
+    """The full factorial's DAG (4,320 runs) builds in a dry run; its time is in docs/performance.md."""
+    for item in ("Snakefile", "workflow", "config"):
+        src = ROOT / item
+        (shutil.copytree if src.is_dir() else shutil.copy)(src, tmp_path / item)
+    proc = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--cores", "2", "factorial"], cwd=tmp_path,
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert planned(proc)["simulate"] == 2 * 3 * 4 * 5 * 3 * 12
+
+
+def test_killed_study_resumes_and_every_file_is_whole(tmp_path):
+    """SIGKILL to Snakemake and its jobs part-way through the quick study; the next run finishes it
+    and every NetCDF file it leaves is complete and readable."""
+    for item in ("Snakefile", "workflow", "config"):
+        src = ROOT / item
+        (shutil.copytree if src.is_dir() else shutil.copy)(src, tmp_path / item)
+    cmd = [sys.executable, "-m", "snakemake", "--cores", "2", "--configfile", "config/quick.yaml"]
+    proc = subprocess.Popen(cmd, cwd=tmp_path, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            start_new_session=True)
+    runs = tmp_path / "results" / "runs"
+    deadline = time.time() + 600
+    while time.time() < deadline and len(list(runs.rglob("*.nc"))) < 20:
+        time.sleep(0.5)
+    os.killpg(proc.pid, signal.SIGKILL)  # Snakemake and the jobs it started
+    proc.wait()
+    done_before = len(list(runs.rglob("*.nc")))
+    assert 20 <= done_before < 78, "the study was not interrupted part-way"
+    snakemake(tmp_path, "--unlock")          # a killed Snakemake leaves its lock behind
+    snakemake(tmp_path, "--rerun-incomplete")
+    files = list((tmp_path / "results").rglob("*.nc"))
+    assert len(list(runs.rglob("*.nc"))) == 78
+    for path in files:
+        with xr.open_dataset(path) as ds:
+            ds.load()
+    assert not list((tmp_path / "results").rglob("*.part"))
 
 
 SPEEDS = {"sea": ["operational"], "heading": [90], "speed": [200], "mooring_spacing": [25], "depth": [60]}
