@@ -10,6 +10,7 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 import xarray as xr
 import yaml
@@ -68,6 +69,11 @@ def test_aggregates_have_the_factors_as_dimensions(study):
             assert ds.max_sft_displacement.dims[-1] == "x"
             assert ds.max_carbody_displacement.notnull().all()
             assert ds.attrs["runs"] == ds.max_carbody_displacement.size
+            # the provenance of the inputs: one version and one commit; one resolved config per run
+            from sftrail import __version__
+            assert list(np.atleast_1d(ds.attrs["sftrail_versions"])) == [__version__]
+            assert len(np.atleast_1d(ds.attrs["git_commits_of_runs"])) == 1
+            assert len(np.atleast_1d(ds.attrs["config_sha256_of_runs"])) == ds.attrs["runs"]
 
 
 def test_run_files_carry_their_factors(study):

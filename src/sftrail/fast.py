@@ -532,7 +532,8 @@ def passage(model: Model, exc: Excitation, log=None) -> FastRun:
     nm = Newmark(dt)
     w_eff = nm.effective(win.stiffness, win.damping, win.mass)
     w_chol = BandedCholesky(w_eff)
-    w_inv = np.ascontiguousarray(w_chol.solve(np.eye(win.n)))
+    # LAPACK for the one-off solves here: loading more compiled functions costs more than they save
+    w_inv = np.ascontiguousarray(w_chol.solve_lapack(np.eye(win.n)))
     reach = _reach(w_inv)
     s = model.track.sleeper_spacing
     x_window0 = np.floor((offsets[3] - fast.track_margin) / s + 1e-9) * s
@@ -545,7 +546,7 @@ def passage(model: Model, exc: Excitation, log=None) -> FastRun:
         r = win.rail_rows.ravel()[dofs[0]]
         keep = r >= 0
         unit[r[keep], i] = w[0][keep]
-    u_w = -BandedCholesky(win.stiffness).solve(unit) @ np.full(4, p_static)
+    u_w = -BandedCholesky(win.stiffness).solve_lapack(unit) @ np.full(4, p_static)
     v_w, a_w = np.zeros(win.n), np.zeros(win.n)
 
     has_tube = t.present
@@ -562,7 +563,7 @@ def passage(model: Model, exc: Excitation, log=None) -> FastRun:
             rows_s, w_s = system.interpolation(sleepers[on])
             np.add.at(f_static, rows_s.ravel(), (w_s * (model.track.subgrade_stiffness
                                                         * u_w[win.ballast_rows[on]])[:, None]).ravel())
-        u_t = BandedCholesky(system.stiffness).solve(f_static)
+        u_t = BandedCholesky(system.stiffness).solve_lapack(f_static)
         wave_t0 = -fast.wave_grid_step            # grid times from the vehicle's entry, s
         grid = wave_t0 + fast.wave_grid_step * np.arange(int(np.ceil(duration / fast.wave_grid_step)) + 4)
         wave_u, wave_v = waves.displacement(np.arange(system.n), model.run.pre_run + grid)
