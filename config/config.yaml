@@ -110,7 +110,7 @@ numerics:
     track_margin: 10.0           # m of track beyond the vehicle at both ends
   fast:                          # chosen by the convergence study in docs/performance.md
     time_step: 5.0e-4            # s, vehicle and track window
-    tube_time_step: 1.0e-2       # s, tube response to the train (a multiple of time_step)
+    tube_time_step: 5.0e-3       # s, tube response to the train (a multiple of time_step)
     wave_grid_step: 0.05         # s, steady wave response sampled here, cubic Hermite in between
     rail_element_length: 0.2     # m, rail elements of the travelling track window
     tunnel_element_length: 5.0   # m, tube elements
