@@ -122,3 +122,27 @@ def test_tube_with_track_mass_has_the_modes_of_tube_and_track(tmp_path, wet):
         with xr.open_dataset(out) as ds:
             freqs[solver] = ds.frequency.values
     np.testing.assert_allclose(freqs["fast"], freqs["reference"], rtol=1e-5)
+
+
+@pytest.mark.slow
+def test_frequency_domain_std_matches_a_long_time_domain_run(tmp_path):
+    """The reference's Newmark integration of the whole track-tube structure over one full
+    repeat period (1024 s) of an oblique JONSWAP sea, after a pre-run whose second half is also
+    one full period (so both linearise the drag on the same, stationary, statistics): its
+    sample standard deviation against the frequency-domain one, which needs no time stepping."""
+    overrides = ["tunnel.length=200", "tunnel.mooring_spacing=50", "sea.heading=60", "run.pre_run=2048",
+                 "run.points=[40.0, 100.0, 170.0]"]
+    out = tmp_path / "long.nc"
+    run_cli("simulate", "-o", str(out), "-q", "--no-train", "--duration", "1024", "--solver", "reference",
+            *(f"--set={o}" for o in overrides),
+            "--set", "numerics.reference.tunnel_element_length=2", "--set", "numerics.reference.rail_element_length=0.6",
+            "--set", "numerics.reference.pre_run_time_step=0.05", "--set", "numerics.reference.no_train_time_step=0.05",
+            check=True)
+    with xr.open_dataset(out) as ds:
+        record = ds.sft_displacement.values.astype(float)[:-1]   # one period of samples
+    m = model(*overrides, quick=False)
+    from sftrail.solver import excitation
+    system = fr.tube_system(m, 5.0)
+    sigma = fr.displacement_std(m, system, excitation(m).loads, [40.0, 100.0, 170.0])
+    # no sampling error: the record is one whole period; what is left is Newmark and the meshes
+    np.testing.assert_allclose(record.std(axis=0), sigma, rtol=1e-4)

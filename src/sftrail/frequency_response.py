@@ -168,8 +168,14 @@ class WaveResponse:
         return u, v
 
 
-def wave_response(model: Model, system: TubeSystem, loads: WaveField, log=None) -> WaveResponse:
-    """Steady tube response to ``loads`` with the drag linearisation iterated (Eq. 4)."""
+def wave_response(model: Model, system: TubeSystem, loads: WaveField, log=None,
+                  stationary: bool = False) -> WaveResponse:
+    """Steady tube response to ``loads`` with the drag linearisation iterated (Eq. 4).
+
+    The relative-velocity statistics of each pass are those of the second half of the pre-run
+    (as the time-domain reference measures them), or with ``stationary`` those of the stationary
+    sea (the spectral value, for ``displacement_std``).
+    """
     t = model.tunnel
     n_el = system.mesh.n_elements
     cd, rho, d = model.hydro.drag_coefficient, model.sea.water_density, t.outer_diameter
@@ -195,9 +201,9 @@ def wave_response(model: Model, system: TubeSystem, loads: WaveField, log=None) 
         if cd == 0:
             return WaveResponse(system, loads, amp, drag, iteration, 0.0, history)
         relative = water - (at_mid @ amp) * (1j * loads.omega)[None, :]
-        if window[1] > window[0]:
+        if window[1] > window[0] and not stationary:
             sigma = windowed_std(relative, loads.omega, *window)
-        else:  # no pre-run: the stationary value
+        else:  # the stationary value
             sigma = np.sqrt(0.5 * np.sum(np.abs(relative) ** 2, axis=1))
         new = hydrodynamics.linearised_drag(cd, rho, d, sigma)
         change = float(np.max(np.abs(new - drag)) / max(np.max(np.abs(new)), 1e-300))
@@ -209,3 +215,15 @@ def wave_response(model: Model, system: TubeSystem, loads: WaveField, log=None) 
         drag = new
     # not converged: the response with the last b, as the passage of the reference uses it
     return WaveResponse(system, loads, respond(drag), drag, model.hydro.drag_max_iterations, change, history)
+
+
+def displacement_std(model: Model, system: TubeSystem, loads: WaveField, points, log=None) -> np.ndarray:
+    """Standard deviation (m) of the tube displacement at ``points`` (m) in the stationary sea.
+
+    sigma^2(x) = sum_k |U_k(x)|^2 / 2 = int |H(x, w)|^2 S(w) dw on the frequency grid, with the
+    drag linearised on the stationary relative velocity: no Monte Carlo, no seed (the
+    component amplitudes are the spectrum's; the random phases do not enter).
+    """
+    response = wave_response(model, system, loads, log=log, stationary=True)
+    at = system.operator(np.asarray(points, dtype=float)) @ response.amplitudes
+    return np.sqrt(0.5 * np.sum(np.abs(at) ** 2, axis=1))
