@@ -191,9 +191,6 @@ def _kernel(
     moved = True
     rows = np.zeros((4, 4), dtype=np.int64)     # window rows (wheel, a), -1 if held
     wts = np.zeros((4, 4))
-    t_rows = np.zeros((4, 4), dtype=np.int64)
-    t_wts = np.zeros((4, 4))
-    on_tube = np.zeros(4, dtype=np.bool_)
     hw = np.zeros(4)
     tr = np.zeros(4, dtype=np.int64)
     tw = np.zeros(4)
@@ -212,14 +209,12 @@ def _kernel(
     rv = np.empty(10)
     q0 = np.empty(10)
     q1 = np.empty(10)
-    zw0 = np.zeros(4)
     x_window = x_window0
     carbody0 = summary[0]
     max_zc = 0.0
     max_ac = 0.0
     worst = 0
     n_sleepers = ballast_rows.size
-    per_bay = int(round(sleeper_spacing / rail_element))
     rail_nodes = rail_rows.shape[0]
     tau = tdt
     t_interval0 = 0.0
@@ -280,18 +275,13 @@ def _kernel(
                 rows[i, a] = rail_rows[node, a % 2]
                 wts[i, a] = hw[a]
             base[i] = 0.0
-            on_tube[i] = False
-            if has_tube:
-                on_tube[i] = _tube_weights(x, t_element, t_elements, t_row, tr, tw)
-                if on_tube[i]:
-                    for a in range(4):
-                        r = tr[a]
-                        t_rows[i, a] = r
-                        t_wts[i, a] = tw[a]
-                        wave = _cubic_in_time(theta_w, wave_step, wave_u[r, ig], wave_v[r, ig],
-                                              wave_u[r, ig + 1], wave_v[r, ig + 1])
-                        train = _cubic_in_time(theta_t, tau, u_t[r], v_t[r], u_t1[r], v_t1[r])
-                        base[i] += tw[a] * (wave + train)
+            if has_tube and _tube_weights(x, t_element, t_elements, t_row, tr, tw):
+                for a in range(4):
+                    r = tr[a]
+                    wave = _cubic_in_time(theta_w, wave_step, wave_u[r, ig], wave_v[r, ig],
+                                          wave_u[r, ig + 1], wave_v[r, ig + 1])
+                    train = _cubic_in_time(theta_t, tau, u_t[r], v_t[r], u_t1[r], v_t1[r])
+                    base[i] += tw[a] * (wave + train)
 
         # ---- window: response without the contact forces of this step (total form)
         for i in range(nw):
