@@ -584,7 +584,7 @@ def passage(model: Model, exc: Excitation, log=None) -> FastRun:
         substeps = 1
     wave_step = fast.wave_grid_step if has_tube else 1.0
 
-    rail0 = np.einsum("ij,ij->i", unit.T, np.broadcast_to(u_w, (4, win.n))) + base0
+    rail0 = unit.T @ u_w + base0                  # rail under each wheel at entry
     delta0 = contact.static_indentation(p_static, g_hertz)
     q = vehicle.static_state(vm, rail0 + exc.profile(offsets) - delta0)
     qd, qdd = np.zeros(vehicle.N_DOF), np.zeros(vehicle.N_DOF)
