@@ -116,6 +116,12 @@ numerics:
     tunnel_element_length: 5.0   # m, tube elements
     track_margin: 5.0            # m, the track window reaches this far beyond the vehicle
 
+indices:                         # ride comfort and running safety of every run (docs/model.md)
+  sperling_segment: 5.0          # s, Sperling Wz of each segment this long; the worst is reported
+  sperling_limits: [2.5, 2.75, 3.0]        # Wz grades excellent / good / acceptable (GB/T 5599)
+  weighted_rms_limits: [0.315, 0.63]       # m s-2, ISO 2631-1 Annex C: not / a little uncomfortable
+  wheel_load_reduction_limits: [0.6, 0.8]  # dP/P: allowable / dangerous
+
 output:
   rate: 200.0                    # Hz, time series sampling (maxima use every solver step)
   wave_rate: 10.0                # Hz, `sftrail waves` elevation sampling

@@ -118,6 +118,10 @@ def test_wheel_lift_off_is_recorded_not_an_error(tmp_path):
         assert int(ds.contact_loss_events.sum()) > 0
         assert float(ds.contact_loss_duration.max()) > 0
         assert float(ds.min_wheel_rail_force.min()) == 0.0
+        # a wheel that left the rail lost its whole load: reduction ratio exactly 1
+        lifted = ds.contact_loss_events.values > 0
+        assert np.all(ds.wheel_load_reduction.values[lifted] == 1.0)
+        assert float(ds.max_wheel_load_reduction) == 1.0
 
 
 # ---- atomic output ----------------------------------------------------------------------

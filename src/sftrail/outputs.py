@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import fast, frequency_response, io, solver, waves
+from . import comfort, fast, frequency_response, io, safety, solver, waves
 from .params import KMH, Model
 from .structure import build
 
@@ -94,6 +94,7 @@ def simulate(model: Model, log=None) -> io.Dataset:
                                        "total time the wheel was out of contact"),
             "contact_loss_events": v(("wheelset",), res.contact_loss_events, "1", "number of wheel lift-offs"),
         }
+        data.update(_indices(model, res))
         extra = {"passage_steps": res.steps, "contact_iterations_max": res.contact_iterations_max}
     else:
         coords["time"] = v(("time",), res.time, "s", "time since the end of the pre-run")
@@ -122,6 +123,30 @@ def simulate(model: Model, log=None) -> io.Dataset:
         **extra,
     })
     return ds
+
+
+def _indices(model: Model, res) -> dict:
+    """Ride comfort (comfort.py) and running safety (safety.py) of one passage."""
+    v = io.variable
+    rate = model.output.rate
+    p0 = res.static_wheel_load
+    reduction = safety.wheel_load_reduction(res.min_wheel_rail_force, p0)
+    dynamic = safety.dynamic_load_ratio(res.max_wheel_rail_force, p0)
+    acc = res.carbody_acceleration
+    segment = model.indices.sperling_segment
+    return {
+        "sperling_index": v((), comfort.sperling_index(acc, rate, segment), "1",
+                            f"Sperling ride index Wz of the carbody (vertical), worst {segment:g} s segment"),
+        "weighted_rms_acceleration": v((), comfort.weighted_rms(acc, rate), "m s-2",
+                                       "ISO 2631-1 Wk-weighted RMS carbody acceleration over the passage"),
+        "wheel_load_reduction": v(("wheelset",), reduction, "1",
+                                  "wheel-load reduction ratio (P_static - P_min) / P_static"),
+        "dynamic_load_ratio": v(("wheelset",), dynamic, "1", "dynamic load ratio P_max / P_static"),
+        "max_wheel_load_reduction": v((), float(np.max(reduction)), "1",
+                                      "largest wheel-load reduction ratio of the four wheelsets"),
+        "max_dynamic_load_ratio": v((), float(np.max(dynamic)), "1",
+                                    "largest dynamic load ratio of the four wheelsets"),
+    }
 
 
 def factors(model: Model) -> dict:

@@ -200,6 +200,16 @@ class Output:
 
 
 @dataclass(frozen=True)
+class Indices:
+    """Ride comfort and running safety indices (comfort.py, safety.py) and their grades."""
+
+    sperling_segment: float                          # s, Wz per segment of this length
+    sperling_limits: tuple[float, ...]               # Wz grade limits, increasing
+    weighted_rms_limits: tuple[float, ...]           # m s-2, ISO 2631-1 a_w reaction limits
+    wheel_load_reduction_limits: tuple[float, ...]   # dP/P limits, increasing
+
+
+@dataclass(frozen=True)
 class Model:
     sea: Sea
     hydro: Hydrodynamics
@@ -211,13 +221,14 @@ class Model:
     run: Run
     numerics: Numerics
     output: Output
+    indices: Indices
     config: dict = field(compare=False, repr=False)
 
     def as_attributes(self) -> dict:
         """Flat ``group.name`` -> value map of every parameter (SI), for NetCDF attributes."""
         out = {}
         for group in ("sea", "hydro", "tunnel", "vehicle", "track", "contact", "irregularity",
-                      "run", "numerics", "output"):
+                      "run", "numerics", "output", "indices"):
             _flatten(asdict(getattr(self, group)), group, out)
         return out
 
@@ -226,7 +237,8 @@ class Model:
         return cls(
             sea=_sea(cfg), hydro=_hydro(cfg), tunnel=_tunnel(cfg), vehicle=_vehicle(cfg),
             track=_track(cfg), contact=_contact(cfg), irregularity=_irregularity(cfg),
-            run=_run(cfg), numerics=_numerics(cfg), output=_output(cfg), config=cfg,
+            run=_run(cfg), numerics=_numerics(cfg), output=_output(cfg), indices=_indices(cfg),
+            config=cfg,
         )
 
 
@@ -451,4 +463,23 @@ def _output(cfg):
         rate=number(cfg, "output.rate", positive=True),
         wave_rate=number(cfg, "output.wave_rate", positive=True),
         compression_level=number(cfg, "output.compression_level", minimum=0, maximum=9, integer=True),
+    )
+
+
+def _limits(cfg, key):
+    values = lookup(cfg, key)
+    if (not isinstance(values, (list, tuple)) or not values
+            or any(isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0
+                   for v in values)
+            or any(b <= a for a, b in zip(values[:-1], values[1:]))):
+        raise ConfigError(key, values, "must be a non-empty list of increasing positive numbers")
+    return tuple(float(v) for v in values)
+
+
+def _indices(cfg):
+    return Indices(
+        sperling_segment=number(cfg, "indices.sperling_segment", positive=True),
+        sperling_limits=_limits(cfg, "indices.sperling_limits"),
+        weighted_rms_limits=_limits(cfg, "indices.weighted_rms_limits"),
+        wheel_load_reduction_limits=_limits(cfg, "indices.wheel_load_reduction_limits"),
     )

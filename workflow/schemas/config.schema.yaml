@@ -4,7 +4,7 @@ description: >
   sftrail itself for every value; the study section is checked here in full.
 type: object
 additionalProperties: false
-required: [constants, sea, hydrodynamics, tunnel, vehicle, track, contact, irregularity, run, numerics, output, study]
+required: [constants, sea, hydrodynamics, tunnel, vehicle, track, contact, irregularity, run, numerics, output, indices, study]
 $defs:
   levels_number:
     type: array
@@ -41,6 +41,7 @@ properties:
   run: {type: object}
   numerics: {type: object}
   output: {type: object}
+  indices: {type: object}
   study:
     type: object
     additionalProperties: false
