@@ -145,6 +145,21 @@ study:
   factorial:    # `snakemake --cores 2 factorial`
     {sea: [operational, rough], heading: [30, 60, 90], speed: [200, 240, 280, 320],
      mooring_spacing: [none, 25, 50, 100, 150], depth: [40, 50, 60]}
+  statistics:   # over the seeds of each case, in every aggregate (docs/model.md)
+    seed: 0                  # of the bootstrap resampling
+    resamples: 2000
+    confidence: 0.95
+    quantiles: [0.25, 0.5, 0.75]
+    passages: 1000           # return level: exceeded on average once in this many passages
+    variables: [max_carbody_displacement, max_carbody_acceleration, max_sft_displacement, sperling_index,
+                weighted_rms_acceleration, max_wheel_load_reduction, max_dynamic_load_ratio]
+    extremes: [max_carbody_displacement, max_carbody_acceleration, max_sft_displacement,
+               max_wheel_load_reduction, max_dynamic_load_ratio]
+  design:       # design charts in the frequency domain (no seeds): results/design/<sea>_d<depth>.nc
+    heading: 90                                     # deg, beam sea
+    mooring_spacing: {start: 10, stop: 250, step: 10}   # m
+    peak_period: {start: 3, stop: 14, step: 0.5}        # s, Hs of the sea state kept
+    limit: 0.01                                     # m, allowed std of the tube displacement
   modes:
     mooring_spacing: [25, 50, 75, 100, 125, 150]
     count: 10
@@ -203,4 +218,23 @@ study:
             caption: "Maximum tunnel displacement at the observation points at 50 m and 40 m depth; rough sea, 100 m spacing, 320 km/h (paper Fig. 23)."}
     fig24: {kind: boxplot, set: depths, variable: [max_carbody_displacement, max_carbody_acceleration], x: depth, panels: variable, limit: 0.5,
             caption: "Maximum carbody displacement and acceleration against tunnel depth; rough sea, 100 m spacing, 320 km/h (paper Fig. 24)."}
+    # Beyond the paper (docs/model.md): indices with their limits, statistics over seeds, design charts
+    indices_speed: {kind: boxplot, set: speeds, variable: [sperling_index, weighted_rms_acceleration, max_wheel_load_reduction, max_dynamic_load_ratio],
+                    x: speed, hue: mooring_spacing, panels: variable,
+                    caption: "Ride comfort (Sperling Wz, ISO 2631-1 weighted RMS) and running safety (wheel-load reduction, dynamic load ratio) against speed, land track and 25, 50, 100 m mooring spacing; operational beam sea. Dashed: the limits of config indices; bars: bootstrap 95 % intervals of median and quartiles."}
+    indices_spacing: {kind: boxplot, set: headings, variable: [sperling_index, weighted_rms_acceleration, max_wheel_load_reduction, max_dynamic_load_ratio],
+                      x: mooring_spacing, hue: heading, panels: variable,
+                      caption: "Ride comfort and running safety indices against mooring spacing for three wave headings; operational sea, 200 km/h, with limits and bootstrap intervals."}
+    indices_rough: {kind: boxplot, set: rough, variable: [sperling_index, weighted_rms_acceleration, max_wheel_load_reduction, max_dynamic_load_ratio],
+                    x: speed, hue: mooring_spacing, panels: variable,
+                    caption: "Ride comfort and running safety indices against speed in the rough sea, 25, 50, 100 m mooring spacing, with limits and bootstrap intervals."}
+    seeds: {kind: convergence, set: headings, variable: [max_carbody_displacement, max_sft_displacement], hue: mooring_spacing,
+            select: {heading: [90]},
+            caption: "Median over the first n seeds against n with its bootstrap 95 % band: how many seeds the conclusions need; beam sea, 200 km/h, tunnel at the history point."}
+    extremes: {kind: extremes, set: speeds, variable: [max_carbody_acceleration, max_wheel_load_reduction], x: speed, hue: mooring_spacing, limit: 0.5,
+               caption: "Dots: the maximum of each passage (one per seed); diamonds: the value exceeded once in 1000 passages from a Gumbel fit over the seeds, with its 95 % interval; operational beam sea."}
+    design_operational: {kind: design, sea: operational, depth: [40, 50, 60],
+                         caption: "Design chart, operational sea height: largest std of the tube displacement over mooring spacing and peak period (frequency domain), the first wet mode, the limit and the largest safe spacing, per depth."}
+    design_rough: {kind: design, sea: rough, depth: [40, 50, 60],
+                   caption: "Design chart, rough sea height: as the operational chart, per depth."}
     schematic: {kind: schematic, caption: "The modelled system drawn from the configuration: tunnel, moorings, track and vehicle."}

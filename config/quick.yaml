@@ -14,6 +14,11 @@ numerics:
     tunnel_element_length: 1.2
 study:
   seeds: 2
+  design:
+    heading: 90
+    mooring_spacing: {start: 25, stop: 100, step: 25}
+    peak_period: {start: 3, stop: 14, step: 2.75}
+    limit: 0.01
   modes:
     mooring_spacing: [25, 50, 100, 150]
     count: 5

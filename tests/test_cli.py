@@ -16,6 +16,9 @@ RUN_VARIABLES = {
     "sft_displacement": ("time", "x"), "wheelset_displacement": ("time", "wheelset"),
     "wheel_rail_force": ("time", "wheelset"), "max_carbody_displacement": (),
     "max_carbody_acceleration": (), "max_sft_displacement": ("x",),
+    "sperling_index": (), "weighted_rms_acceleration": (), "wheel_load_reduction": ("wheelset",),
+    "dynamic_load_ratio": ("wheelset",), "max_wheel_load_reduction": (), "max_dynamic_load_ratio": (),
+    "passage_duration": (),
 }
 
 
@@ -103,6 +106,43 @@ def test_bad_input_is_one_line_exit_2_and_no_file(tmp_path, args, named):
     assert len(lines) == 1 and named in lines[0], proc.stderr
     assert not out.exists()
     assert list(tmp_path.iterdir()) == []
+
+
+BAD_FREQUENCY_DOMAIN = [
+    (["spectral", "--mooring-spacing", "none"], "--mooring-spacing"),
+    (["spectral", "--heading", "-3"], "--heading"),
+    (["design", "--spacings", "10:5:1", "--periods", "5", "--limit", "0.01"], "--spacings"),
+    (["design", "--spacings", "10,abc", "--periods", "5", "--limit", "0.01"], "--spacings"),
+    (["design", "--spacings", "10", "--periods", "0:5:1", "--limit", "0.01"], "--periods"),
+    (["design", "--spacings", "10", "--periods", "5", "--limit", "-1"], "--limit"),
+    (["design", "--spacings", "10,900", "--periods", "5", "--limit", "0.01"], "--spacings"),
+    (["design", "--sea", "regular", "--spacings", "10", "--periods", "5", "--limit", "0.01"], "--sea"),
+]
+
+
+@pytest.mark.parametrize("args,named", BAD_FREQUENCY_DOMAIN)
+def test_bad_frequency_domain_input_is_one_line_exit_2_and_no_file(tmp_path, args, named):
+    out = tmp_path / "bad.nc"
+    proc = run_cli(args[0], "-o", str(out), *args[1:])
+    assert proc.returncode == 2, proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and named in lines[0], proc.stderr
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_spectral_and_design_commands(tmp_path):
+    run_cli("spectral", "-o", str(tmp_path / "s.nc"), "-q", "--length", "400", "--mooring-spacing", "50", check=True)
+    run_cli("design", "-o", str(tmp_path / "d.nc"), "-q", "--length", "400", "--spacings", "25:100:25",
+            "--periods", "4,6", "--limit", "0.001", check=True)
+    with xr.open_dataset(tmp_path / "s.nc") as ds:
+        assert ds.displacement_std.dims == ("x",) and ds.displacement_std.attrs["units"] == "m"
+        assert np.all(ds.displacement_std.values > 0) and np.all(ds.upcrossing_rate.values > 0)
+        assert ds.attrs["factor_mooring_spacing_m"] == 50.0
+    with xr.open_dataset(tmp_path / "d.nc") as ds:
+        assert list(ds.mooring_spacing.values) == [25, 50, 75, 100]
+        assert list(ds.peak_period.values) == [4.0, 5.0, 6.0]     # the sea state's own Tp added
+        assert ds.displacement_std.dims == ("mooring_spacing", "peak_period")
+        assert ds.attrs["displacement_std_limit_m"] == 0.001
 
 
 def test_failed_run_leaves_no_file(tmp_path):

@@ -76,6 +76,28 @@ def test_aggregates_have_the_factors_as_dimensions(study):
             assert len(np.atleast_1d(ds.attrs["config_sha256_of_runs"])) == ds.attrs["runs"]
 
 
+def test_aggregates_carry_statistics_over_seeds(study):
+    with xr.open_dataset(study / "results/aggregate/speeds.nc") as ds:
+        est = ds.max_carbody_acceleration_quantile
+        assert est.dims[-1] == "quantile" and list(ds["quantile"].values) == [0.25, 0.5, 0.75]
+        assert (ds.max_carbody_acceleration_quantile_lower <= est).all()
+        assert (est <= ds.max_carbody_acceleration_quantile_upper).all()
+        np.testing.assert_allclose(est.sel(quantile=0.5), ds.max_carbody_acceleration.median("seed"))
+        # two seeds in the quick study: no Gumbel tail from two points
+        assert ds.max_carbody_acceleration_return_level.isnull().all()
+        assert ds.max_carbody_acceleration_return_level.attrs["return_passages"] == 1000
+        assert "statistics_json" in ds.attrs
+
+
+def test_design_charts_and_spectral_files(study):
+    with xr.open_dataset(study / "results/design/rough_d40.nc") as ds:
+        assert ds.displacement_std.dims == ("mooring_spacing", "peak_period")
+        assert list(ds.mooring_spacing.values) == [25, 50, 75, 100]
+        assert ds.attrs["displacement_std_limit_m"] == 0.01 and ds.attrs["factor_sea"] == "rough"
+    with xr.open_dataset(study / "results/spectral/operational_h90_m100_d60.nc") as ds:
+        assert ds.displacement_std.dims == ("x",) and float(ds.displacement_std.max()) > 0
+
+
 def test_run_files_carry_their_factors(study):
     path = study / "results/runs/operational/h90_v200_mnone_d60/seed1.nc"
     with xr.open_dataset(path) as ds:
@@ -117,7 +139,8 @@ def test_paper_study_lists_its_runs_and_figures():
                           capture_output=True, text=True)
     jobs = planned(proc)
     assert jobs["simulate"] == 468 or "Nothing" in proc.stdout
-    assert jobs["figure"] == 21
+    assert jobs["figure"] == 28
+    assert jobs["design"] == 6 and jobs["spectral"] == 10
 
 
 def test_factorial_dag_builds(tmp_path):
@@ -167,6 +190,9 @@ SPEEDS = {"sea": ["operational"], "heading": [90], "speed": [200], "mooring_spac
     ({"study": {"sets": {"speeds": {**SPEEDS, "speed": []}}}}, "speed"),
     ({"study": {"sets": {"speeds": {**SPEEDS, "mooring_spacing": [0]}}}}, "mooring_spacing"),
     ({"tunnel": {"damping_ratio": -1}}, "tunnel.damping_ratio"),
+    ({"study": {"design": {"heading": 90, "mooring_spacing": {"start": 10, "stop": 50, "step": 10},
+                           "peak_period": {"start": 3, "stop": 9, "step": 1}, "limit": 0}}}, "limit"),
+    ({"indices": {"sperling_limits": [3.0, 2.5]}}, "indices.sperling_limits"),
 ])
 def test_invalid_config_is_rejected_before_any_job(tmp_path, override, named):
     for item in ("Snakefile", "workflow", "config"):

@@ -1,4 +1,4 @@
-"""Command line: ``sftrail simulate | modes | waves`` (also ``python -m sftrail``).
+"""Command line: ``sftrail simulate | modes | waves | spectral | design`` (also ``python -m sftrail``).
 
 Options map onto configuration keys (speeds in km/h and angles in degrees here, SI inside).
 Every value is checked before any computation; a bad one stops the command with exit code 2
@@ -48,6 +48,14 @@ def _sea(p, states=True):
     p.add_argument("--seed", help="random seed (>= 0)")
 
 
+def _case(p, spacing=True):
+    p.add_argument("--heading", help="deg, wave direction to tunnel axis, 0..180 (90 = beam sea)")
+    if spacing:
+        p.add_argument("--mooring-spacing", help="m")
+    p.add_argument("--depth", help="m, still water level to tube axis")
+    p.add_argument("--length", help="m, tunnel length")
+
+
 def parser() -> Parser:
     top = Parser(prog="sftrail", description=__doc__.splitlines()[0])
     top.add_argument("--version", action="version", version=f"sftrail {__version__}")
@@ -76,6 +84,19 @@ def parser() -> Parser:
     m.add_argument("--wet", action="store_true", help="include the added mass of the water")
     m.add_argument("--length", help="m, tunnel length")
     m.add_argument("--solver", help="fast (default: tube with the track's mass) or reference (whole track)")
+
+    f = sub.add_parser("spectral", help="the tube's stationary wave response in the frequency domain to NetCDF")
+    _common(f)
+    _sea(f)
+    _case(f)
+
+    d = sub.add_parser("design", help="design chart over mooring spacing and peak period to NetCDF")
+    _common(d)
+    _sea(d)
+    _case(d, spacing=False)
+    d.add_argument("--spacings", required=True, help="m, mooring spacings: a,b,c or start:stop:step (stop included)")
+    d.add_argument("--periods", required=True, help="s, JONSWAP peak periods: a,b,c or start:stop:step")
+    d.add_argument("--limit", required=True, help="m, allowed standard deviation of the tube displacement")
 
     w = sub.add_parser("waves", help="a wave elevation record and its spectrum to NetCDF")
     _common(w)
@@ -146,6 +167,15 @@ def resolve(args) -> Model:
             _assign(cfg, "tunnel.length", args.length, "--length", given)
         if args.solver is not None:
             _assign(cfg, "numerics.solver", args.solver, "--solver", given)
+    elif args.command in ("spectral", "design"):
+        for name in ("heading", "depth", "length", "mooring_spacing"):
+            raw = getattr(args, name, None)
+            if raw is None:
+                continue
+            if name == "mooring_spacing" and raw.lower() == "none":
+                raise ConfigError("--mooring-spacing", raw, "the frequency-domain response needs a tunnel: give a spacing in m")
+            key = "tunnel.mooring_spacing" if name == "mooring_spacing" else SIMULATE_KEYS[name]
+            _assign(cfg, key, raw, "--" + name.replace("_", "-"), given)
     elif args.command == "waves":
         if args.duration is not None:
             _assign(cfg, "run.duration", args.duration, "--duration", given)
@@ -156,6 +186,11 @@ def resolve(args) -> Model:
             option, raw = given[exc.parameter]
             raise ConfigError(f"{option} ({exc.parameter})", raw, exc.allowed) from None
         raise
+    if args.command == "design" and model.sea.kind != "jonswap":
+        raise ConfigError("--sea", model.sea.name, "the design chart varies a JONSWAP sea state's peak period; "
+                          "use " + ", ".join(cfg["sea"]["states"]))
+    if args.command in ("spectral", "design") and not model.tunnel.present:
+        raise ConfigError("tunnel.mooring_spacing", None, "the frequency-domain response needs a tunnel")
     if args.command == "waves" and model.sea.kind == "calm":
         raise ConfigError("--sea", "calm", "has no waves to record; use operational, rough or regular")
     return model
@@ -169,6 +204,24 @@ def _positive_int(raw, option):
     if value < 1:
         raise ConfigError(option, raw, "must be a whole number >= 1")
     return value
+
+
+def _levels(raw, option, unit):
+    """'a,b,c' or 'start:stop:step' (stop included) as positive numbers."""
+    allowed = f"must be positive numbers in {unit}: a,b,c or start:stop:step"
+    try:
+        if ":" in raw:
+            start, stop, step = (float(v) for v in raw.split(":"))
+            if not step > 0 or stop < start:
+                raise ConfigError(option, raw, allowed)
+            values = start + step * np.arange(int(np.floor((stop - start) / step + 1e-9)) + 1)
+        else:
+            values = np.array([float(v) for v in raw.split(",") if v.strip()])
+    except ValueError:
+        raise ConfigError(option, raw, allowed) from None
+    if values.size == 0 or not np.all(np.isfinite(values)) or np.any(values <= 0):
+        raise ConfigError(option, raw, allowed)
+    return np.round(values, 9)
 
 
 def _positive_float(raw, option):
@@ -192,6 +245,14 @@ def main(argv=None) -> int:
             count = _positive_int(args.count, "--count")
         if args.command == "waves":
             segment = _positive_float(args.segment, "--segment")
+        if args.command == "design":
+            spacings = _levels(args.spacings, "--spacings", "m")
+            periods = _levels(args.periods, "--periods", "s")
+            limit = _positive_float(args.limit, "--limit")
+            too_long = spacings[spacings > model.tunnel.length / 2]
+            if too_long.size:
+                raise ConfigError("--spacings", args.spacings,
+                                  f"must be <= half the tunnel length ({model.tunnel.length / 2:g} m)")
     except ConfigError as exc:
         print(f"sftrail: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
@@ -203,6 +264,10 @@ def main(argv=None) -> int:
             ds = outputs.simulate(model, log=log)
         elif args.command == "modes":
             ds = outputs.modes(model, count, args.wet)
+        elif args.command == "spectral":
+            ds = outputs.spectral(model, log=log)
+        elif args.command == "design":
+            ds = outputs.design_chart(model, spacings, periods, limit, log=log)
         else:
             ds = outputs.sea(model, model.run.duration, segment)
         io.write(ds, args.output, model.output.compression_level)

@@ -217,13 +217,41 @@ def wave_response(model: Model, system: TubeSystem, loads: WaveField, log=None,
     return WaveResponse(system, loads, respond(drag), drag, model.hydro.drag_max_iterations, change, history)
 
 
-def displacement_std(model: Model, system: TubeSystem, loads: WaveField, points, log=None) -> np.ndarray:
-    """Standard deviation (m) of the tube displacement at ``points`` (m) in the stationary sea.
+@dataclass(frozen=True)
+class SpectralMoments:
+    """Spectral moments m_j = sum_k w_k^j |U_k|^2 / 2 of the tube displacement per point
+    (m^2 (rad/s)^j), and the linearised drag (N s/m^2 per element) that produced them."""
 
-    sigma^2(x) = sum_k |U_k(x)|^2 / 2 = int |H(x, w)|^2 S(w) dw on the frequency grid, with the
-    drag linearised on the stationary relative velocity: no Monte Carlo, no seed (the
-    component amplitudes are the spectrum's; the random phases do not enter).
+    m0: np.ndarray
+    m1: np.ndarray
+    m2: np.ndarray
+    drag: np.ndarray
+
+    @property
+    def displacement_std(self) -> np.ndarray:
+        """m"""
+        return np.sqrt(self.m0)
+
+    @property
+    def velocity_std(self) -> np.ndarray:
+        """m/s"""
+        return np.sqrt(self.m2)
+
+
+def response_moments(model: Model, system: TubeSystem, loads: WaveField, points, log=None) -> SpectralMoments:
+    """Spectral moments of the tube displacement at ``points`` (m) in the stationary sea.
+
+    sigma^2(x) = m0 = sum_k |U_k(x)|^2 / 2 = int |H(x, w)|^2 S(w) dw on the frequency grid,
+    with the drag linearised on the stationary relative velocity (Eq. 4): no Monte Carlo, no
+    seed (the component amplitudes are the spectrum's; the random phases do not enter).
     """
     response = wave_response(model, system, loads, log=log, stationary=True)
     at = system.operator(np.asarray(points, dtype=float)) @ response.amplitudes
-    return np.sqrt(0.5 * np.sum(np.abs(at) ** 2, axis=1))
+    power = 0.5 * np.abs(at) ** 2
+    w = loads.omega
+    return SpectralMoments(power.sum(axis=1), power @ w, power @ w**2, response.drag)
+
+
+def displacement_std(model: Model, system: TubeSystem, loads: WaveField, points, log=None) -> np.ndarray:
+    """Standard deviation (m) of the tube displacement at ``points`` (m) in the stationary sea."""
+    return response_moments(model, system, loads, points, log=log).displacement_std

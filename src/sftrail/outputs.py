@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import comfort, fast, frequency_response, io, safety, solver, waves
+from . import comfort, design, fast, frequency_response, io, peaks, safety, solver, waves
 from .params import KMH, Model
 from .structure import build
 
@@ -93,6 +93,8 @@ def simulate(model: Model, log=None) -> io.Dataset:
             "contact_loss_duration": v(("wheelset",), res.contact_loss_duration, "s",
                                        "total time the wheel was out of contact"),
             "contact_loss_events": v(("wheelset",), res.contact_loss_events, "1", "number of wheel lift-offs"),
+            "passage_duration": v((), float(res.time[-1] - res.time[0]), "s",
+                                  "duration of the passage record (first wheelset in to last out)"),
         }
         data.update(_indices(model, res))
         extra = {"passage_steps": res.steps, "contact_iterations_max": res.contact_iterations_max}
@@ -180,6 +182,72 @@ def modes(model: Model, count: int, wet: bool) -> io.Dataset:
     )
     ds.attrs.update(io.provenance(model, "modes"))
     ds.attrs.update({"wet": int(wet), "structure_dofs": dofs, "solver": model.numerics.solver})
+    return ds
+
+
+def _tube(model: Model):
+    if not model.tunnel.present:
+        raise ValueError("tunnel.mooring_spacing=none: the frequency-domain response needs a tunnel")
+    return frequency_response.tube_system(model, model.numerics.fast.tunnel_element_length)
+
+
+def spectral(model: Model, log=None) -> io.Dataset:
+    """The tube's stationary wave response at the observation points in the frequency domain:
+    displacement and velocity standard deviations, up-crossing rate and bandwidth (no seed)."""
+    system = _tube(model)
+    loads = solver.excitation(model).loads
+    points = np.asarray(model.run.points)
+    mom = frequency_response.response_moments(model, system, loads, points, log=log)
+    nu0, delta = peaks.crossings_and_bandwidth(mom.m0, mom.m1, mom.m2)
+    v = io.variable
+    ds = io.Dataset(
+        {"displacement_std": v(("x",), mom.displacement_std, "m",
+                               "standard deviation of the tube displacement in the stationary sea"),
+         "velocity_std": v(("x",), mom.velocity_std, "m s-1", "standard deviation of the tube velocity"),
+         "upcrossing_rate": v(("x",), nu0, "Hz", "zero up-crossing rate of the tube displacement"),
+         "bandwidth": v(("x",), delta, "1", "spectral bandwidth sqrt(1 - m1^2 / (m0 m2))"),
+         "drag_linearised": v(("element",), mom.drag, "N s m-2",
+                              "linearised drag coefficient b per metre on stationary statistics (Eq. 4)")},
+        coords={"x": v(("x",), points, "m", "observation point along the tunnel from its entrance"),
+                "element_x": v(("element",), system.mesh.midpoints, "m", "tube element midpoint")},
+    )
+    ds.attrs.update(io.provenance(model, "spectral"))
+    ds.attrs.update(factors(model))
+    ds.attrs.update({"wave_components_loading": loads.size, "structure_dofs": system.n,
+                     "tunnel_element_length_m": system.mesh.element_length})
+    return ds
+
+
+def design_chart(model: Model, spacings, periods, limit: float, log=None) -> io.Dataset:
+    """The design chart (design.py) of the model's sea state and depth as a dataset; the sea
+    state's own peak period is always one of the periods."""
+    periods = sorted({float(p) for p in periods} | {model.sea.period})
+    res = design.chart(model, spacings, periods, limit, log=log)
+    safe = res.largest_safe_spacing
+    own = float(safe[int(np.argmin(np.abs(res.period - model.sea.period)))])
+    v = io.variable
+    ds = io.Dataset(
+        {"displacement_std": v(("mooring_spacing", "peak_period"), res.displacement_std, "m",
+                               "largest standard deviation of the tube displacement along the tunnel"),
+         "worst_position": v(("mooring_spacing", "peak_period"), res.worst_position, "m",
+                             "where along the tunnel the largest standard deviation is"),
+         "first_wet_frequency": v(("mooring_spacing",), res.first_wet_frequency, "Hz",
+                                  "first natural frequency of the tube with the track's mass and added mass"),
+         "largest_safe_spacing": v(("peak_period",), safe, "m",
+                                   "largest mooring spacing keeping the displacement std within the limit "
+                                   "at this and every smaller spacing (NaN: none)")},
+        coords={"mooring_spacing": v(("mooring_spacing",), res.spacing, "m", "mooring spacing"),
+                "peak_period": v(("peak_period",), res.period, "s", "JONSWAP peak period")},
+    )
+    ds.attrs.update(io.provenance(model, "design"))
+    ds.attrs.update({
+        "factor_sea": model.sea.name, "factor_depth_m": model.tunnel.depth,
+        "factor_heading_deg": float(np.round(np.degrees(model.sea.heading), 9)),
+        "significant_wave_height_m": model.sea.height, "sea_state_peak_period_s": model.sea.period,
+        "displacement_std_limit_m": res.limit,
+        "largest_safe_spacing_at_sea_peak_period_m": own,
+        "largest_safe_spacing_all_periods_m": float(np.min(safe)) if np.all(np.isfinite(safe)) else float("nan"),
+    })
     return ds
 
 

@@ -6,6 +6,8 @@ rule aggregate:
         lambda w: set_runs(w.name) if w.name != "factorial" else runs(STUDY["factorial"]),
     output:
         "results/aggregate/{name}.nc",
+    params:
+        statistics=STUDY["statistics"],
     log:
         "results/logs/aggregate/{name}.log",
     benchmark:

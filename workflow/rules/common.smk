@@ -96,12 +96,29 @@ def figure_path(name):
     return f"results/figures/{name}.png"
 
 
+SPECTRAL = "results/spectral/{sea}_h{heading}_m{mooring_spacing}_d{depth}.nc"
+DESIGN = "results/design/{sea}_d{depth}.nc"
+
+
+def spectral_files(spec):
+    """Frequency-domain files of the tunnel cases of a figure (its set, with its select)."""
+    levels = dict(STUDY["sets"][spec["set"]])
+    levels.update({f: listify(v) for f, v in (spec.get("select") or {}).items()})
+    levels["mooring_spacing"] = [m for m in levels["mooring_spacing"] if label(m) != "none"]
+    return sorted({SPECTRAL.format(**{f: c[f] for f in ("sea", "heading", "mooring_spacing", "depth")})
+                   for c in cases(levels)})
+
+
 def figure_inputs(name):
     """Input files of one figure, from its entry in study.figures."""
     spec = STUDY["figures"][name]
     kind = spec["kind"]
-    if kind in ("boxplot", "dispersion"):
+    if kind == "boxplot" and spec["x"] == "x" and "sft_displacement" in str(spec["variable"]):
+        return {"data": f"results/aggregate/{spec['set']}.nc", "spectral": spectral_files(spec)}
+    if kind in ("boxplot", "dispersion", "convergence", "extremes"):
         return {"data": f"results/aggregate/{spec['set']}.nc"}
+    if kind == "design":
+        return {"design": [DESIGN.format(sea=spec["sea"], depth=label(d)) for d in listify(spec["depth"])]}
     if kind == "history":
         case = {f: listify(spec["case"][f]) for f in spec["case"]}
         case[spec.get("hue") or spec["panels"]] = spec["levels"]

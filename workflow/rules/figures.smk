@@ -10,7 +10,8 @@ rule figure:
                labels={"figure": "{figure}"}),
     params:
         spec=lambda w: STUDY["figures"][w.figure],
-        study={key: STUDY[key] for key in ("history_point", "modes")},
+        study={key: STUDY[key] for key in ("history_point", "modes", "statistics")},
+        indices=config["indices"],
     log:
         "results/logs/figures/{figure}.log",
     benchmark:

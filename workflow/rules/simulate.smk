@@ -62,3 +62,42 @@ rule velocity:
         "results/benchmarks/waves/velocity_{sea}_h{heading}.tsv"
     script:
         "../scripts/velocity.py"
+
+
+rule spectral:
+    input:
+        model=rules.model_config.output[0],
+    output:
+        SPECTRAL,
+    log:
+        SPECTRAL.replace("results/spectral", "results/logs/spectral").replace(".nc", ".log"),
+    benchmark:
+        SPECTRAL.replace("results/spectral", "results/benchmarks/spectral").replace(".nc", ".tsv"),
+    shell:
+        "sftrail spectral -o {output:q} --config {input.model:q} --sea {wildcards.sea}"
+        " --heading {wildcards.heading} --mooring-spacing {wildcards.mooring_spacing} --depth {wildcards.depth}"
+        " > {log:q} 2>&1"
+
+
+def _range(spec):
+    return f"{spec['start']:g}:{spec['stop']:g}:{spec['step']:g}"
+
+
+rule design:
+    input:
+        model=rules.model_config.output[0],
+    output:
+        report(DESIGN, caption="../report/design.rst", category="Design charts"),
+    params:
+        heading=STUDY["design"]["heading"],
+        spacings=_range(STUDY["design"]["mooring_spacing"]),
+        periods=_range(STUDY["design"]["peak_period"]),
+        limit=STUDY["design"]["limit"],
+    log:
+        "results/logs/design/{sea}_d{depth}.log",
+    benchmark:
+        "results/benchmarks/design/{sea}_d{depth}.tsv"
+    shell:
+        "sftrail design -o {output:q} --config {input.model:q} --sea {wildcards.sea} --depth {wildcards.depth}"
+        " --heading {params.heading} --spacings {params.spacings} --periods {params.periods}"
+        " --limit {params.limit} > {log:q} 2>&1"

@@ -6,6 +6,14 @@ type: object
 additionalProperties: false
 required: [constants, sea, hydrodynamics, tunnel, vehicle, track, contact, irregularity, run, numerics, output, indices, study]
 $defs:
+  grid:
+    type: object
+    additionalProperties: false
+    required: [start, stop, step]
+    properties:
+      start: {type: number, exclusiveMinimum: 0}
+      stop: {type: number, exclusiveMinimum: 0}
+      step: {type: number, exclusiveMinimum: 0}
   levels_number:
     type: array
     minItems: 1
@@ -45,7 +53,7 @@ properties:
   study:
     type: object
     additionalProperties: false
-    required: [seeds, sets, factorial, modes, waves, velocity, history_seeds, history_point, figures]
+    required: [seeds, sets, factorial, statistics, design, modes, waves, velocity, history_seeds, history_point, figures]
     properties:
       seeds: {type: integer, minimum: 1}
       sets:
@@ -53,6 +61,27 @@ properties:
         minProperties: 1
         additionalProperties: {$ref: "#/$defs/factor_set"}
       factorial: {$ref: "#/$defs/factor_set"}
+      statistics:
+        type: object
+        additionalProperties: false
+        required: [seed, resamples, confidence, quantiles, passages, variables, extremes]
+        properties:
+          seed: {type: integer, minimum: 0}
+          resamples: {type: integer, minimum: 100}
+          confidence: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+          quantiles: {type: array, minItems: 1, items: {type: number, minimum: 0, maximum: 1}}
+          passages: {type: number, exclusiveMinimum: 1}
+          variables: {type: array, items: {type: string}}
+          extremes: {type: array, items: {type: string}}
+      design:
+        type: object
+        additionalProperties: false
+        required: [heading, mooring_spacing, peak_period, limit]
+        properties:
+          heading: {type: number, minimum: 0, maximum: 180}
+          mooring_spacing: {$ref: "#/$defs/grid"}
+          peak_period: {$ref: "#/$defs/grid"}
+          limit: {type: number, exclusiveMinimum: 0}
       modes:
         type: object
         additionalProperties: false
@@ -87,6 +116,6 @@ properties:
           type: object
           required: [kind, caption]
           properties:
-            kind: {enum: [waves, velocity, boxplot, history, frequencies, shapes, dispersion, schematic]}
+            kind: {enum: [waves, velocity, boxplot, history, frequencies, shapes, dispersion, schematic, convergence, extremes, design]}
             caption: {type: string}
             set: {type: string}

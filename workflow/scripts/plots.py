@@ -17,6 +17,7 @@ from scipy.signal import get_window
 
 import logs
 import style
+from sftrail import peaks, statistics
 
 TWO_PI = 2 * np.pi
 
@@ -35,19 +36,49 @@ def _select(ds, select):
     return ds
 
 
-def _frame(ds, variable, x, panels):
-    """Long table of one variable: the x factor, the panel factor and the seed as columns."""
+def _frame(ds, variable, *factors):
+    """Long table of one variable: the given factors (and the seed, quantile) as columns."""
     da = ds[variable]
-    keep = {x, panels, "seed"} - {"variable"}
+    keep = (set(factors) | {"seed", "quantile"}) - {"variable", None}
     for dim in list(da.dims):
         if dim not in keep:
             if da.sizes[dim] != 1:
                 raise ValueError(f"{variable}: dimension {dim} has {da.sizes[dim]} levels; select one in study.figures")
             da = da.squeeze(dim, drop=True)
     df = da.to_dataframe(name="value").reset_index()
-    if panels == "variable":
+    if "variable" in factors:
         df["variable"] = variable
     return df
+
+
+def _intervals(ds, variable, *factors):
+    """Bootstrap intervals of the quantiles over seeds (from the aggregate), or None."""
+    if f"{variable}_quantile_lower" not in ds:
+        return None
+    lower = _frame(ds, f"{variable}_quantile_lower", *factors)
+    upper = _frame(ds, f"{variable}_quantile_upper", *factors)
+    lower["upper"] = upper["value"].values
+    if "variable" in factors:
+        lower["variable"] = variable
+    return lower.rename(columns={"value": "lower"})
+
+
+INDEX_LIMITS = {"sperling_index": "sperling_limits", "weighted_rms_acceleration": "weighted_rms_limits",
+                "max_wheel_load_reduction": "wheel_load_reduction_limits"}
+
+
+def limit_lines(ax, variable, spec, indices):
+    """The comfort or safety limits of a variable as dashed lines, from study.figures or indices."""
+    limits = []
+    if spec.get("limit") is not None and "acceleration" in variable and variable != "weighted_rms_acceleration":
+        limits = [spec["limit"]]
+    elif variable in INDEX_LIMITS:
+        limits = indices[INDEX_LIMITS[variable]]
+    for j, value in enumerate(limits):
+        ax.axhline(value, color="C3", ls="--" if j == len(limits) - 1 else ":", lw=1,
+                   label=("limits " if len(limits) > 1 else "limit ") + ", ".join(f"{v:g}" for v in limits)
+                   if j == 0 else None)
+    return bool(limits)
 
 
 def _categories(df, factor):
@@ -56,14 +87,79 @@ def _categories(df, factor):
     return df[factor].map(names), [names[v] for v in values]
 
 
+def _hue(df, hue):
+    """Legend names of the hue factor in a column 'huecat', and their order (land first)."""
+    if not hue:
+        return None
+    df["huecat"] = [style.level(hue, v) for v in df[hue]]
+    return [style.level(hue, v) for v in sorted(df[hue].unique(), key=lambda v: (v != np.inf, v))]
+
+
+def _case_level(ds, factor, panels, level):
+    """The one level of a factor in a panel: the panel's own, or the only one selected."""
+    if factor == panels:
+        return level
+    values = np.atleast_1d(ds[factor].values)
+    if values.size != 1:
+        raise ValueError(f"{factor} has {values.size} levels in this figure; select one in study.figures")
+    return values[0]
+
+
+def spectral_overlay(ax, snakemake, ds, spec, panels, level, order):
+    """Frequency-domain median and quartiles of the largest tube displacement of a passage
+    (stationary sea, Vanmarcke's law over the passage duration), on the boxplot's positions."""
+    case = {f: _case_level(ds, f, panels, level) for f in ("sea", "heading", "mooring_spacing", "depth")}
+    for path in snakemake.input.spectral:
+        with xr.open_dataset(path) as sp:
+            if (sp.attrs["factor_sea"] == case["sea"] and np.isclose(sp.attrs["factor_heading_deg"], case["heading"])
+                    and np.isclose(sp.attrs["factor_mooring_spacing_m"], case["mooring_spacing"])
+                    and np.isclose(sp.attrs["factor_depth_m"], case["depth"])):
+                sp = sp.load()
+                break
+    else:
+        raise ValueError(f"no frequency-domain file for {case} among the figure's inputs")
+    duration = ds.passage_duration
+    if panels in duration.dims:
+        duration = duration.sel({panels: level})
+    duration = float(duration.median())
+    crossings = sp.upcrossing_rate.values * duration
+    q = {p: peaks.maximum_quantile(sp.displacement_std.values, crossings, sp.bandwidth.values, p)
+         for p in (0.25, 0.5, 0.75)}
+    names = [f"{v:g}" for v in sp.x.values]
+    pos = [order.index(n) for n in names if n in order]
+    keep = [i for i, n in enumerate(names) if n in order]
+    ax.fill_between(pos, q[0.25][keep], q[0.75][keep], color="C3", alpha=0.18, lw=0,
+                    label="frequency domain: quartiles of the max.")
+    ax.plot(pos, q[0.5][keep], color="C3", lw=1.2, label="frequency domain: median of the max.")
+    ax.plot(pos, sp.displacement_std.values[keep], color="C3", ls=":", lw=1, label="frequency domain: std.")
+
+
+def _draw_intervals(ax, table, x, order, hue, hue_order):
+    """Bootstrap intervals of Q1, median, Q3 over each box: black at the median, grey at the quartiles."""
+    width = 0.8 / (len(hue_order) if hue else 1)
+    for _, row in table.iterrows():
+        if row["xcat"] not in order:
+            continue
+        centre = order.index(row["xcat"])
+        if hue:
+            centre += -0.4 + (hue_order.index(row["huecat"]) + 0.5) * width
+        q = row["quantile"]
+        dx = 0.0 if q == 0.5 else (-0.22 if q < 0.5 else 0.22) * width
+        ax.plot([centre + dx] * 2, [row["lower"], row["upper"]], color="k" if q == 0.5 else "0.45",
+                lw=1.6 if q == 0.5 else 1.0, solid_capstyle="butt", zorder=5)
+
+
 def boxplot(snakemake):
-    """Boxplots (whiskers at 1.5 IQR, paper Eq. 21) of a per-run maximum over seeds."""
+    """Boxplots (whiskers at 1.5 IQR, paper Eq. 21) of a per-run maximum over seeds, with the
+    bootstrap intervals of the median and quartiles and, for the tunnel, the frequency domain."""
     spec = snakemake.params.spec
     with logged(snakemake), xr.open_dataset(snakemake.input.data) as ds:
         ds = _select(ds.load(), spec.get("select"))
         variables = spec["variable"] if isinstance(spec["variable"], list) else [spec["variable"]]
-        x, panels = spec["x"], spec["panels"]
-        df = pd.concat([_frame(ds, v, x, panels) for v in variables], ignore_index=True)
+        x, panels, hue = spec["x"], spec["panels"], spec.get("hue")
+        df = pd.concat([_frame(ds, v, x, panels, hue) for v in variables], ignore_index=True)
+        parts = [_intervals(ds, v, x, panels, hue) for v in variables]
+        ci = pd.concat(parts, ignore_index=True) if all(p is not None for p in parts) else None
         # land track (inf) first, as the paper's panels (a)
         panel_levels = (list(dict.fromkeys(df[panels])) if panels == "variable"
                         else sorted(df[panels].unique(), key=lambda v: (v != np.inf, v)))
@@ -74,17 +170,26 @@ def boxplot(snakemake):
         for i, (ax, level) in enumerate(zip(axes, panel_levels)):
             sub = df[df[panels] == level].copy()
             sub["xcat"], order = _categories(sub, x)
-            sns.boxplot(data=sub, x="xcat", y="value", order=order, whis=1.5, ax=ax, color="C0",
-                        fliersize=2, linewidth=0.8)
+            hue_order = _hue(sub, hue)
+            sns.boxplot(data=sub, x="xcat", y="value", order=order, hue="huecat" if hue else None,
+                        hue_order=hue_order, whis=1.5, ax=ax, color=None if hue else "C0", fliersize=2,
+                        linewidth=0.8)
+            if ci is not None:
+                table = ci[ci[panels] == level].copy()
+                table["xcat"], _ = _categories(table, x)
+                _hue(table, hue)
+                _draw_intervals(ax, table, x, order, hue, hue_order)
+            variable = level if panels == "variable" else variables[0]
             ax.set_xlabel(style.label(x))
-            ax.set_ylabel(style.label(level if panels == "variable" else variables[0]))
+            ax.set_ylabel(style.label(variable))
             ax.set_title(style.level(panels, level))
             if x == "x":
                 ax.tick_params(axis="x", labelrotation=90)
-            limit = spec.get("limit")
-            if limit is not None and "acceleration" in (level if panels == "variable" else variables[0]):
-                ax.axhline(limit, color="C3", ls="--", lw=1, label=f"comfort limit {limit:g} m/s$^2$")
-                ax.legend(loc="upper left")
+            if x == "x" and "spectral" in snakemake.input.keys():
+                spectral_overlay(ax, snakemake, ds, spec, panels, level, order)
+            limit_lines(ax, variable, spec, snakemake.params.indices)
+            if ax.get_legend_handles_labels()[0]:
+                ax.legend(loc="best", fontsize=7)
             style.panel_letter(ax, i)
         style.save(fig, snakemake.output[0])
 
@@ -263,4 +368,118 @@ def schematic(snakemake):
         ax.set(aspect="equal", xlim=(sleepers[0], sleepers[-1]), ylim=(-1.2, 4), xlabel="x (m)",
                title="vehicle (carbody, bogies, wheelsets), rail, sleepers, ballast, subgrade on the tube")
         ax.set_yticks([])
+        style.save(fig, snakemake.output[0])
+
+
+def _variables(spec):
+    return spec["variable"] if isinstance(spec["variable"], list) else [spec["variable"]]
+
+
+def convergence(snakemake):
+    """Median and quartiles over the first n seeds against n, with bootstrap 95 % bands: how many
+    seeds a conclusion needs."""
+    spec, stats = snakemake.params.spec, snakemake.params.study["statistics"]
+    with logged(snakemake), xr.open_dataset(snakemake.input.data) as ds:
+        ds = _select(ds.load(), spec.get("select"))
+        variables, hue = _variables(spec), spec["hue"]
+        fig, axes = style.figure(len(variables), columns=style.panel_grid(len(variables)))
+        for i, (ax, variable) in enumerate(zip(axes, variables)):
+            da = ds[[variable]]
+            if "x" in da[variable].dims:
+                da = da.sel(x=[snakemake.params.study["history_point"]], method="nearest")
+            df = _frame(da, variable, hue)
+            levels = sorted(df[hue].unique(), key=lambda v: (v != np.inf, v))
+            rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence(stats["seed"], spawn_key=(i,))))
+            for j, value in enumerate(levels):
+                samples = df[df[hue] == value].sort_values("seed")["value"].to_numpy()
+                counts = np.arange(2, samples.size + 1)
+                rows = [statistics.bootstrap_quantiles(samples[:n], [0.5], stats["resamples"], stats["confidence"], rng)
+                        for n in counts]
+                est, lower, upper = (np.array([r[k][0] for r in rows]) for k in range(3))
+                ax.plot(counts, est, color=f"C{j}", marker="o", ms=2.5, lw=1, label=style.level(hue, value))
+                ax.fill_between(counts, lower, upper, color=f"C{j}", alpha=0.15, lw=0)
+            ax.set(xlabel="Number of seeds", ylabel="Median of " + style.label(variable).lower())
+            ax.legend(loc="upper right", fontsize=7)
+            style.panel_letter(ax, i)
+        style.save(fig, snakemake.output[0])
+
+
+def extremes(snakemake):
+    """Per-run maxima over seeds, their median and the Gumbel value exceeded once in N passages
+    with its 95 % interval, against a factor."""
+    spec = snakemake.params.spec
+    with logged(snakemake), xr.open_dataset(snakemake.input.data) as ds:
+        ds = _select(ds.load(), spec.get("select"))
+        variables, x, hue = _variables(spec), spec["x"], spec["hue"]
+        fig, axes = style.figure(len(variables), columns=style.panel_grid(len(variables)))
+        for i, (ax, variable) in enumerate(zip(axes, variables)):
+            samples = _frame(ds, variable, x, hue)
+            level = _frame(ds, f"{variable}_return_level", x, hue)
+            lower = _frame(ds, f"{variable}_return_level_lower", x, hue)["value"].to_numpy()
+            upper = _frame(ds, f"{variable}_return_level_upper", x, hue)["value"].to_numpy()
+            passages = ds[f"{variable}_return_level"].attrs["return_passages"]
+            samples["xcat"], order = _categories(samples, x)
+            level["xcat"], _ = _categories(level, x)
+            hue_order = _hue(samples, hue)
+            _hue(level, hue)
+            width = 0.8 / len(hue_order)
+            sns.stripplot(data=samples, x="xcat", y="value", hue="huecat", order=order, hue_order=hue_order,
+                          dodge=True, size=2.5, alpha=0.6, ax=ax, legend=False)
+            for k, row in level.reset_index(drop=True).iterrows():
+                j = hue_order.index(row["huecat"])
+                centre = order.index(row["xcat"]) - 0.4 + (j + 0.5) * width
+                ax.errorbar([centre], [row["value"]], yerr=[[row["value"] - lower[k]], [upper[k] - row["value"]]],
+                            fmt="D", ms=4, color=f"C{j}", capsize=2, lw=1)
+            for j, name in enumerate(hue_order):
+                ax.plot([], [], "D", ms=4, color=f"C{j}", label=name)
+            ax.plot([], [], "D", ms=4, color="0.5", mfc="none", label=f"once in {passages:g} passages (95 %)")
+            ax.set(xlabel=style.label(x), ylabel=style.label(variable))
+            limit_lines(ax, variable, spec, snakemake.params.indices)
+            ax.legend(loc="best", fontsize=7)
+            style.panel_letter(ax, i)
+        style.save(fig, snakemake.output[0])
+
+
+def design(snakemake):
+    """Design charts, one panel per depth: largest tube displacement std over mooring spacing and
+    peak period, the first wet mode, the limit and the largest safe spacing."""
+    from matplotlib.colors import LogNorm
+
+    with logged(snakemake):
+        charts = []
+        for path in snakemake.input.design:
+            with xr.open_dataset(path) as ds:
+                charts.append(ds.load())
+        top = max(float(ds.displacement_std.max()) for ds in charts)
+        norm = LogNorm(vmin=top * 1e-4, vmax=top)
+        fig, axes = style.figure(len(charts), height=3.4, columns=min(len(charts), 3))
+        fig.set_layout_engine("constrained")
+        for i, (ax, ds) in enumerate(zip(axes, charts)):
+            spacing, period = ds.mooring_spacing.values, ds.peak_period.values
+            sigma = ds.displacement_std.values.T
+            limit = ds.attrs["displacement_std_limit_m"]
+            mesh = ax.pcolormesh(spacing, period, np.maximum(sigma, norm.vmin), norm=norm, shading="nearest",
+                                 cmap="viridis")
+            if np.nanmin(sigma) < limit < np.nanmax(sigma):
+                ax.contour(spacing, period, sigma, levels=[limit], colors="w", linewidths=1.2)
+            ax.plot([], [], color="w", lw=1.2, label=f"std = {limit:g} m")
+            resonance = 1.0 / ds.first_wet_frequency.values
+            inside = (resonance >= period.min()) & (resonance <= period.max())
+            ax.plot(spacing[inside], resonance[inside], color="C3", ls="--", lw=1.2, label="$T_p$ = 1/first wet mode")
+            ax.step(ds.largest_safe_spacing.values, period, where="mid", color="k", lw=1.4,
+                    label="largest safe spacing")
+            own = ds.attrs["sea_state_peak_period_s"]
+            ax.axhline(own, color="0.85", lw=0.8, ls=":")
+            ax.set(xlabel=style.label("mooring_spacing"), ylabel=style.label("peak_period"),
+                   xlim=(spacing.min(), spacing.max()), ylim=(period.min(), period.max()),
+                   title=f"depth {ds.attrs['factor_depth_m']:g} m")
+            ax.text(0.03, 0.03, f"safe to {ds.attrs['largest_safe_spacing_at_sea_peak_period_m']:g} m\n"
+                    f"at $T_p$ = {own:g} s", transform=ax.transAxes, fontsize=7, color="w", va="bottom")
+            if i == 0:
+                ax.legend(loc="upper right", fontsize=6, facecolor="0.4", framealpha=0.6, labelcolor="w")
+            style.panel_letter(ax, i)
+        first = charts[0].attrs
+        fig.suptitle(f"{first['factor_sea']} sea, Hs {first['significant_wave_height_m']:g} m, "
+                     f"heading {first['factor_heading_deg']:g}°", fontsize=9)
+        fig.colorbar(mesh, ax=list(axes), label=style.label("displacement_std"), shrink=0.9)
         style.save(fig, snakemake.output[0])

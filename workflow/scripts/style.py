@@ -15,6 +15,13 @@ LABELS = {
     "max_carbody_acceleration": ("Max. carbody acceleration", "m/s$^2$"),
     "max_sft_displacement": ("Max. SFT displacement", "m"),
     "carbody_displacement": ("Carbody displacement", "m"),
+    "sperling_index": ("Sperling index $W_z$", ""),
+    "weighted_rms_acceleration": ("ISO 2631 $a_w$ (Wk)", "m/s$^2$"),
+    "max_wheel_load_reduction": ("Wheel-load reduction $\\Delta P/P$", ""),
+    "max_dynamic_load_ratio": ("Dynamic load ratio $P_{max}/P$", ""),
+    "displacement_std": ("SFT displacement std.", "m"),
+    "peak_period": ("Peak period $T_p$", "s"),
+    "seeds": ("Number of seeds", ""),
     "sft_displacement": ("SFT displacement", "m"),
     "mooring_spacing": ("Mooring spacing $L_m$", "m"),
     "speed": ("Train speed", "km/h"),
@@ -72,6 +79,7 @@ def panel_grid(n_panels):
 
 
 def save(fig, path):
-    fig.tight_layout()
+    if fig.get_layout_engine() is None:
+        fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)

@@ -1,0 +1,77 @@
+"""Design chart: the tunnel's wave response over mooring spacing and peak period, without Monte Carlo.
+
+For each mooring spacing and JONSWAP peak period (the sea state's significant height, heading
+and shape kept), the standard deviation of the tube displacement follows from the transfer
+function and the spectrum (frequency_response.response_moments, drag linearisation included);
+the chart holds its largest value along the tube, the tube's first wet natural frequency per
+spacing, and the largest spacing that keeps the displacement within a limit.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import frequency_response
+from .params import Model
+from .solver import excitation
+
+
+@dataclass(frozen=True)
+class DesignChart:
+    spacing: np.ndarray             # m, mooring spacings
+    period: np.ndarray              # s, JONSWAP peak periods
+    displacement_std: np.ndarray    # m, (spacing, period): largest along the tube
+    worst_position: np.ndarray      # m, (spacing, period): where along the tube
+    first_wet_frequency: np.ndarray  # Hz, (spacing,): first natural frequency with added mass
+    limit: float                    # m, displacement standard deviation allowed
+
+    @property
+    def largest_safe_spacing(self) -> np.ndarray:
+        """m, per peak period (NaN where even the smallest spacing exceeds the limit)."""
+        return largest_safe_spacing(self.spacing, self.displacement_std, self.limit)
+
+
+def largest_safe_spacing(spacing, displacement_std, limit: float) -> np.ndarray:
+    """The largest spacing L* with every spacing <= L* within ``limit``, per column (period).
+
+    ``spacing`` (m) increasing, ``displacement_std`` (m) of shape (spacing, period). Spacings
+    above a failing one are not counted safe, even where a resonance lets them pass again.
+    """
+    spacing = np.asarray(spacing, dtype=float)
+    ok = np.asarray(displacement_std) <= limit
+    safe_prefix = np.cumprod(ok, axis=0).astype(bool)
+    count = safe_prefix.sum(axis=0)
+    return np.where(count > 0, spacing[np.maximum(count - 1, 0)], np.nan)
+
+
+def chart(model: Model, spacings, periods, limit: float, log=None) -> DesignChart:
+    """The chart for the model's sea state (JONSWAP), depth and tube, over ``spacings`` (m) and
+    peak ``periods`` (s). Evaluated at every node of the tube mesh of the fast solver."""
+    if model.sea.kind != "jonswap":
+        raise ValueError(f"sea.state={model.sea.name!r}: the design chart needs a JONSWAP sea state")
+    spacings = np.asarray(sorted(spacings), dtype=float)
+    periods = np.asarray(sorted(periods), dtype=float)
+    element = model.numerics.fast.tunnel_element_length
+    sigma = np.zeros((spacings.size, periods.size))
+    where = np.zeros_like(sigma)
+    first = np.zeros(spacings.size)
+    loads = [excitation(dataclasses.replace(model, sea=dataclasses.replace(model.sea, period=tp))).loads
+             for tp in periods]
+    for i, spacing in enumerate(spacings):
+        tunnel = dataclasses.replace(model.tunnel, mooring_spacing=float(spacing))
+        case = dataclasses.replace(model, tunnel=tunnel)
+        system = frequency_response.tube_system(case, element)
+        first[i] = frequency_response.modes(system, 1, wet=True)[0][0]
+        nodes = system.mesh.nodes[1:-1]
+        for j, tp in enumerate(periods):
+            case_j = dataclasses.replace(case, sea=dataclasses.replace(model.sea, period=float(tp)))
+            std = frequency_response.response_moments(case_j, system, loads[j], nodes).displacement_std
+            k = int(np.argmax(std))
+            sigma[i, j], where[i, j] = std[k], nodes[k]
+        if log:
+            log(f"design chart: spacing {spacing:g} m done, first wet mode {first[i]:.3f} Hz, "
+                f"largest std {sigma[i].max():.3g} m")
+    return DesignChart(spacings, periods, sigma, where, first, float(limit))
