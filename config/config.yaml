@@ -154,7 +154,7 @@ study:
     variables: [max_carbody_displacement, max_carbody_acceleration, max_sft_displacement, sperling_index,
                 weighted_rms_acceleration, max_wheel_load_reduction, max_dynamic_load_ratio]
     extremes: [max_carbody_displacement, max_carbody_acceleration, max_sft_displacement,
-               max_wheel_load_reduction, max_dynamic_load_ratio]
+               max_dynamic_load_ratio]     # unbounded maxima only: the wheel-load reduction stops at 1
   design:       # design charts in the frequency domain (no seeds): results/design/<sea>_d<depth>.nc
     heading: 90                                     # deg, beam sea
     mooring_spacing: {start: 10, stop: 250, step: 10}   # m
@@ -231,7 +231,7 @@ study:
     seeds: {kind: convergence, set: headings, variable: [max_carbody_displacement, max_sft_displacement], hue: mooring_spacing,
             select: {heading: [90]},
             caption: "Median over the first n seeds against n with its bootstrap 95 % band: how many seeds the conclusions need; beam sea, 200 km/h, tunnel at the history point."}
-    extremes: {kind: extremes, set: speeds, variable: [max_carbody_acceleration, max_wheel_load_reduction], x: speed, hue: mooring_spacing, limit: 0.5,
+    extremes: {kind: extremes, set: speeds, variable: [max_carbody_acceleration, max_dynamic_load_ratio], x: speed, hue: mooring_spacing, limit: 0.5,
                caption: "Dots: the maximum of each passage (one per seed); diamonds: the value exceeded once in 1000 passages from a Gumbel fit over the seeds, with its 95 % interval; operational beam sea."}
     design_operational: {kind: design, sea: operational, depth: [40, 50, 60],
                          caption: "Design chart, operational sea height: largest std of the tube displacement over mooring spacing and peak period (frequency domain), the first wet mode, the limit and the largest safe spacing, per depth."}

@@ -2,14 +2,20 @@
 
 from __future__ import annotations
 
+import re
+import shutil
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 import xarray as xr
+import yaml
 
 from sftrail.config import load_config
 from sftrail.params import Model
+
+ROOT = Path(__file__).resolve().parents[1]
 
 # A short tunnel, coarse meshes and a short pre-run: the physics is the paper's, the cost is not.
 QUICK = [
@@ -44,3 +50,43 @@ def quick_run(tmp_path_factory):
     run_cli("simulate", "-o", str(path), "-q", *quick_args(), check=True)
     with xr.open_dataset(path) as ds:
         yield ds.load()
+
+
+# ---- the Snakemake workflow, in a copy in a temporary directory --------------------------
+
+def copy_workflow(workdir: Path) -> Path:
+    for item in ("Snakefile", "workflow", "config", "profiles"):
+        src = ROOT / item
+        (shutil.copytree if src.is_dir() else shutil.copy)(src, Path(workdir) / item)
+    return Path(workdir)
+
+
+def snakemake(workdir, *args, check=True, extra=None, env=None):
+    """Snakemake on the quick study; ``extra`` (a dict) is one more config file over it."""
+    files = ["config/quick.yaml"]
+    if extra is not None:
+        (Path(workdir) / "extra.yaml").write_text(yaml.safe_dump(extra))
+        files.append("extra.yaml")
+    cores = [] if any(a.startswith("--workflow-profile") for a in args) else ["--cores", "2"]
+    cmd = [sys.executable, "-m", "snakemake", *cores, "--configfile", *files, *args]
+    proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, env=env)
+    if check and proc.returncode != 0:
+        raise AssertionError(f"{' '.join(cmd)} failed:\n{proc.stdout[-3000:]}\n{proc.stderr[-5000:]}")
+    return proc
+
+
+def planned(proc):
+    """Job counts of a dry run: {rule: count}; empty when there is nothing to do."""
+    text = proc.stdout + proc.stderr
+    if "Nothing to be done" in text:
+        return {}
+    table = text.split("Job stats:")[1].split("total")[0]
+    return {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)\s*$", table, re.M)}
+
+
+@pytest.fixture(scope="session")
+def quick_study(tmp_path_factory):
+    """The quick study run locally with Snakemake, shared by the workflow and cluster tests."""
+    work = copy_workflow(tmp_path_factory.mktemp("study"))
+    snakemake(work)
+    return work

@@ -2,53 +2,24 @@
 workflow in a temporary directory; then reruns, incremental changes and invalid configs."""
 
 import os
-import re
-import shutil
 import signal
 import subprocess
 import sys
 import time
-from pathlib import Path
 
 import numpy as np
 import pytest
 import xarray as xr
 import yaml
 
-ROOT = Path(__file__).resolve().parents[1]
+from conftest import ROOT, copy_workflow, planned, snakemake
+
 pytestmark = pytest.mark.workflow
 
 
-def snakemake(workdir, *args, check=True, extra=None):
-    """Snakemake on the quick study; ``extra`` (a dict) is one more config file over it."""
-    files = ["config/quick.yaml"]
-    if extra is not None:
-        (Path(workdir) / "extra.yaml").write_text(yaml.safe_dump(extra))
-        files.append("extra.yaml")
-    cmd = [sys.executable, "-m", "snakemake", "--cores", "2", "--configfile", *files, *args]
-    proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True)
-    if check and proc.returncode != 0:
-        raise AssertionError(f"{' '.join(cmd)} failed:\n{proc.stdout[-3000:]}\n{proc.stderr[-5000:]}")
-    return proc
-
-
-def planned(proc):
-    """Job counts of a dry run: {rule: count}; empty when there is nothing to do."""
-    text = proc.stdout + proc.stderr
-    if "Nothing to be done" in text:
-        return {}
-    table = text.split("Job stats:")[1].split("total")[0]
-    return {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)\s*$", table, re.M)}
-
-
 @pytest.fixture(scope="module")
-def study(tmp_path_factory):
-    work = tmp_path_factory.mktemp("study")
-    for item in ("Snakefile", "workflow", "config"):
-        src = ROOT / item
-        (shutil.copytree if src.is_dir() else shutil.copy)(src, work / item)
-    snakemake(work)
-    return work
+def study(quick_study):
+    return quick_study
 
 
 def test_every_figure_is_built(study):
@@ -145,9 +116,7 @@ def test_paper_study_lists_its_runs_and_figures():
 
 def test_factorial_dag_builds(tmp_path):
     """The full factorial's DAG (4,320 runs) builds in a dry run; its time is in docs/performance.md."""
-    for item in ("Snakefile", "workflow", "config"):
-        src = ROOT / item
-        (shutil.copytree if src.is_dir() else shutil.copy)(src, tmp_path / item)
+    copy_workflow(tmp_path)
     proc = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--cores", "2", "factorial"], cwd=tmp_path,
                           capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr[-3000:]
@@ -157,9 +126,7 @@ def test_factorial_dag_builds(tmp_path):
 def test_killed_study_resumes_and_every_file_is_whole(tmp_path):
     """SIGKILL to Snakemake and its jobs part-way through the quick study; the next run finishes it
     and every NetCDF file it leaves is complete and readable."""
-    for item in ("Snakefile", "workflow", "config"):
-        src = ROOT / item
-        (shutil.copytree if src.is_dir() else shutil.copy)(src, tmp_path / item)
+    copy_workflow(tmp_path)
     cmd = [sys.executable, "-m", "snakemake", "--cores", "2", "--configfile", "config/quick.yaml"]
     proc = subprocess.Popen(cmd, cwd=tmp_path, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                             start_new_session=True)
@@ -195,9 +162,7 @@ SPEEDS = {"sea": ["operational"], "heading": [90], "speed": [200], "mooring_spac
     ({"indices": {"sperling_limits": [3.0, 2.5]}}, "indices.sperling_limits"),
 ])
 def test_invalid_config_is_rejected_before_any_job(tmp_path, override, named):
-    for item in ("Snakefile", "workflow", "config"):
-        src = ROOT / item
-        (shutil.copytree if src.is_dir() else shutil.copy)(src, tmp_path / item)
+    copy_workflow(tmp_path)
     proc = snakemake(tmp_path, check=False, extra=override)
     assert proc.returncode != 0
     assert named in proc.stdout + proc.stderr

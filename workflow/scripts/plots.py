@@ -398,7 +398,7 @@ def convergence(snakemake):
                 est, lower, upper = (np.array([r[k][0] for r in rows]) for k in range(3))
                 ax.plot(counts, est, color=f"C{j}", marker="o", ms=2.5, lw=1, label=style.level(hue, value))
                 ax.fill_between(counts, lower, upper, color=f"C{j}", alpha=0.15, lw=0)
-            ax.set(xlabel="Number of seeds", ylabel="Median of " + style.label(variable).lower())
+            ax.set(xlabel="Number of seeds", ylabel=style.label(variable), title="median over the first n seeds")
             ax.legend(loc="upper right", fontsize=7)
             style.panel_letter(ax, i)
         style.save(fig, snakemake.output[0])

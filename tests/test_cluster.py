@@ -1,0 +1,70 @@
+"""The quick study on a real single-node SLURM through the workflow's SLURM profile
+(profiles/slurm) and Snakemake's SLURM executor plugin; results identical to the local run."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import xarray as xr
+import yaml
+
+import slurm_cluster
+from conftest import ROOT, copy_workflow, snakemake
+
+pytestmark = pytest.mark.cluster
+
+# What a cluster without accounting needs (README, "Running on a cluster"), and quick polling:
+# on a real cluster the profile's 20 s between status checks spares the scheduler.
+SITE = ["--slurm-no-account", "--slurm-status-command", "squeue",
+        "--slurm-init-seconds-before-status-checks", "2", "--seconds-between-status-checks", "2"]
+
+
+@pytest.fixture(scope="module")
+def slurm(tmp_path_factory):
+    pytest.importorskip("snakemake_executor_plugin_slurm")
+    try:
+        with slurm_cluster.cluster(tmp_path_factory.mktemp("slurm")) as env:
+            yield env
+    except slurm_cluster.Unavailable as exc:
+        pytest.skip(str(exc))
+
+
+@pytest.fixture(scope="module")
+def cluster_study(slurm, tmp_path_factory):
+    work = copy_workflow(tmp_path_factory.mktemp("cluster_study"))
+    proc = snakemake(work, "--workflow-profile", "profiles/slurm", *SITE, env=slurm, check=False)
+    assert proc.returncode == 0, f"{proc.stdout[-3000:]}\n{proc.stderr[-6000:]}"
+    return work, proc
+
+
+def test_the_jobs_ran_on_slurm(cluster_study):
+    work, proc = cluster_study
+    text = proc.stdout + proc.stderr
+    assert "SLURM" in text or "slurm" in text
+    assert list((work / ".snakemake/slurm_logs").rglob("*.log")) or "SLURM jobid" in text
+
+
+def test_every_figure_is_built_on_the_cluster(cluster_study):
+    work, _ = cluster_study
+    figures = yaml.safe_load((ROOT / "config/config.yaml").read_text())["study"]["figures"]
+    for name in figures:
+        path = work / "results/figures" / f"{name}.png"
+        assert path.exists() and path.stat().st_size > 10_000, name
+
+
+def _same_data(a: Path, b: Path):
+    with xr.open_dataset(a) as x, xr.open_dataset(b) as y:
+        assert set(x.variables) == set(y.variables), a.name
+        for name in x.variables:
+            assert x[name].dtype == y[name].dtype, (a, name)
+            np.testing.assert_array_equal(x[name].values, y[name].values, err_msg=f"{a}: {name}")
+
+
+def test_results_are_identical_to_the_local_run(cluster_study, quick_study):
+    work, _ = cluster_study
+    local = sorted(p.relative_to(quick_study) for p in (quick_study / "results").rglob("*.nc"))
+    assert len(local) > 78
+    for rel in local:
+        assert (work / rel).exists(), rel
+        _same_data(quick_study / rel, work / rel)
+
