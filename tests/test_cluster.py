@@ -1,6 +1,7 @@
 """The quick study on a real single-node SLURM through the workflow's SLURM profile
 (profiles/slurm) and Snakemake's SLURM executor plugin; results identical to the local run."""
 
+import re
 from pathlib import Path
 
 import numpy as np
@@ -37,11 +38,14 @@ def cluster_study(slurm, tmp_path_factory):
     return work, proc
 
 
-def test_the_jobs_ran_on_slurm(cluster_study):
-    work, proc = cluster_study
+def test_the_jobs_ran_on_slurm_grouped(cluster_study):
+    _, proc = cluster_study
     text = proc.stdout + proc.stderr
-    assert "SLURM" in text or "slurm" in text
-    assert list((work / ".snakemake/slurm_logs").rglob("*.log")) or "SLURM jobid" in text
+    submitted = len(re.findall(r"has been submitted with SLURM jobid \d+", text))
+    finished = len(re.findall(r"^Finished jobid: \d+", text, re.M))
+    # every job went through sbatch, the simulations in groups: fewer cluster jobs than jobs
+    assert finished >= 100
+    assert 5 <= submitted < finished / 2, (submitted, finished)
 
 
 def test_every_figure_is_built_on_the_cluster(cluster_study):

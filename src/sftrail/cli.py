@@ -249,8 +249,7 @@ def main(argv=None) -> int:
             spacings = _levels(args.spacings, "--spacings", "m")
             periods = _levels(args.periods, "--periods", "s")
             limit = _positive_float(args.limit, "--limit")
-            too_long = spacings[spacings > model.tunnel.length / 2]
-            if too_long.size:
+            if np.any(spacings > model.tunnel.length / 2):
                 raise ConfigError("--spacings", args.spacings,
                                   f"must be <= half the tunnel length ({model.tunnel.length / 2:g} m)")
     except ConfigError as exc:

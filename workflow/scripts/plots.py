@@ -105,7 +105,7 @@ def _case_level(ds, factor, panels, level):
     return values[0]
 
 
-def spectral_overlay(ax, snakemake, ds, spec, panels, level, order):
+def spectral_overlay(ax, snakemake, ds, panels, level, order):
     """Frequency-domain median and quartiles of the largest tube displacement of a passage
     (stationary sea, Vanmarcke's law over the passage duration), on the boxplot's positions."""
     case = {f: _case_level(ds, f, panels, level) for f in ("sea", "heading", "mooring_spacing", "depth")}
@@ -134,7 +134,7 @@ def spectral_overlay(ax, snakemake, ds, spec, panels, level, order):
     ax.plot(pos, sp.displacement_std.values[keep], color="C3", ls=":", lw=1, label="frequency domain: std.")
 
 
-def _draw_intervals(ax, table, x, order, hue, hue_order):
+def _draw_intervals(ax, table, order, hue, hue_order):
     """Bootstrap intervals of Q1, median, Q3 over each box: black at the median, grey at the quartiles."""
     width = 0.8 / (len(hue_order) if hue else 1)
     for _, row in table.iterrows():
@@ -178,7 +178,7 @@ def boxplot(snakemake):
                 table = ci[ci[panels] == level].copy()
                 table["xcat"], _ = _categories(table, x)
                 _hue(table, hue)
-                _draw_intervals(ax, table, x, order, hue, hue_order)
+                _draw_intervals(ax, table, order, hue, hue_order)
             variable = level if panels == "variable" else variables[0]
             ax.set_xlabel(style.label(x))
             ax.set_ylabel(style.label(variable))
@@ -186,7 +186,7 @@ def boxplot(snakemake):
             if x == "x":
                 ax.tick_params(axis="x", labelrotation=90)
             if x == "x" and "spectral" in snakemake.input.keys():
-                spectral_overlay(ax, snakemake, ds, spec, panels, level, order)
+                spectral_overlay(ax, snakemake, ds, panels, level, order)
             limit_lines(ax, variable, spec, snakemake.params.indices)
             if ax.get_legend_handles_labels()[0]:
                 ax.legend(loc="best", fontsize=7)
