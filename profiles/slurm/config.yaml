@@ -14,6 +14,10 @@ rerun-incomplete: true           # a job killed by the scheduler is redone, neve
 keep-going: true                 # one failed case does not stop the other thousands
 printshellcmds: false
 seconds-between-status-checks: 20  # s between rounds of status queries (one squeue/sacct per round)
+# Job status: the plugin asks sacct, which needs SLURM's accounting database. Where sacct says
+# "accounting storage is disabled", uncomment both (squeue sees a finished job for MinJobAge s):
+# slurm-status-command: squeue
+# slurm-no-account: true
 
 # Resources from the benchmarks of the paper's study (results/benchmarks/, 2-core AMD EPYC VM):
 # simulation median 3.4 s, at most 5.8 s and 216 MB; design chart 108-135 s, 152 MB; figure
