@@ -58,17 +58,17 @@ def chart(model: Model, spacings, periods, limit: float, log=None) -> DesignChar
     sigma = np.zeros((spacings.size, periods.size))
     where = np.zeros_like(sigma)
     first = np.zeros(spacings.size)
-    loads = [excitation(dataclasses.replace(model, sea=dataclasses.replace(model.sea, period=tp))).loads
-             for tp in periods]
+    seas = [dataclasses.replace(model.sea, period=float(tp)) for tp in periods]
+    loads = [excitation(dataclasses.replace(model, sea=sea)).loads for sea in seas]
     for i, spacing in enumerate(spacings):
         tunnel = dataclasses.replace(model.tunnel, mooring_spacing=float(spacing))
         case = dataclasses.replace(model, tunnel=tunnel)
         system = frequency_response.tube_system(case, element)
         first[i] = frequency_response.modes(system, 1, wet=True)[0][0]
         nodes = system.mesh.nodes[1:-1]
-        for j, tp in enumerate(periods):
-            case_j = dataclasses.replace(case, sea=dataclasses.replace(model.sea, period=float(tp)))
-            std = frequency_response.response_moments(case_j, system, loads[j], nodes).displacement_std
+        for j, sea in enumerate(seas):
+            std = frequency_response.response_moments(dataclasses.replace(case, sea=sea), system, loads[j],
+                                                      nodes).displacement_std
             k = int(np.argmax(std))
             sigma[i, j], where[i, j] = std[k], nodes[k]
         if log:
