@@ -2,11 +2,12 @@
 
     python benchmarks/agreement.py                       # the full matrix, 300 m tunnel
     python benchmarks/agreement.py --cases ci --length 150 --pre-run 200
+    python benchmarks/agreement.py --cases ci --cars 2 8      # trains of 2 and 8 cars
 
 Each case runs ``sftrail simulate`` twice, ``--solver fast`` and ``--solver reference``, with
 the same seed (so the same waves and irregularity), and compares
 
-- max carbody displacement and max carbody acceleration (relative),
+- max carbody displacement and max carbody acceleration of every car (relative),
 - max tunnel displacement at every observation point (relative, point by point),
 - max wheel-rail force of each wheel (relative),
 - min wheel-rail force of each wheel, relative to the static wheel load: near lift-off the
@@ -54,14 +55,20 @@ def ci_matrix():
     ]
 
 
+def trains(cases, cars) -> list[dict]:
+    """The cases again with each number of cars (1 is the paper's single vehicle)."""
+    return [{**c, "cars": n} for n in cars for c in cases]
+
+
 def name(case) -> str:
-    return "{sea}_h{heading}_m{mooring}_v{speed}_s{seed}".format(**case)
+    cars = case.get("cars", 1)
+    return "{sea}_h{heading}_m{mooring}_v{speed}_s{seed}".format(**case) + (f"_c{cars}" if cars > 1 else "")
 
 
 def arguments(case, length: float, pre_run: float) -> list[str]:
     return ["--sea", case["sea"], "--heading", str(case["heading"]), "--mooring-spacing", str(case["mooring"]),
             "--speed", str(case["speed"]), "--seed", str(case["seed"]), "--length", str(length),
-            "--pre-run", str(pre_run)]
+            "--pre-run", str(pre_run), "--cars", str(case.get("cars", 1))]
 
 
 def run(case, solver: str, folder: Path, length: float, pre_run: float, extra: list[str]) -> Path:
@@ -82,8 +89,8 @@ def compare(fast_file: Path, reference_file: Path) -> dict:
             return float(np.max(np.abs(a - b) / (np.abs(b) if scale is None else scale)))
 
         out = {
-            "carbody_displacement": rel(f.max_carbody_displacement, r.max_carbody_displacement),
-            "carbody_acceleration": rel(f.max_carbody_acceleration, r.max_carbody_acceleration),
+            "carbody_displacement": rel(f.car_max_carbody_displacement, r.car_max_carbody_displacement),
+            "carbody_acceleration": rel(f.car_max_carbody_acceleration, r.car_max_carbody_acceleration),
             "sft_displacement": (rel(f.max_sft_displacement, r.max_sft_displacement)
                                  if float(r.max_sft_displacement.max()) > 0 else 0.0),
             "max_wheel_force": rel(f.max_wheel_rail_force, r.max_wheel_rail_force),
@@ -91,7 +98,7 @@ def compare(fast_file: Path, reference_file: Path) -> dict:
         }
         # the same samples: the two carbody records follow each other, not just their maxima
         zf, zr = f.carbody_displacement.values.astype(float), r.carbody_displacement.values.astype(float)
-        n = min(zf.size, zr.size)
+        n = min(zf.shape[0], zr.shape[0])
         out["carbody_record_rms"] = float(np.sqrt(np.mean((zf[:n] - zr[:n]) ** 2)) / np.sqrt(np.mean(zr[:n] ** 2)))
         out["wall_fast_s"] = float(f.attrs["wall_time_s"])
         out["wall_reference_s"] = float(r.attrs["wall_time_s"])
@@ -101,6 +108,8 @@ def compare(fast_file: Path, reference_file: Path) -> dict:
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--cases", choices=("full", "ci"), default="full")
+    p.add_argument("--cars", type=int, nargs="+", default=[1],
+                   help="run the matrix with each of these train lengths (default: 1, the paper's vehicle)")
     p.add_argument("--length", type=float, default=300.0, help="m, tunnel length (default 300)")
     p.add_argument("--pre-run", type=float, default=600.0, help="s (default 600, the paper's)")
     p.add_argument("--jobs", type=int, default=2)
@@ -112,7 +121,7 @@ def main(argv=None) -> int:
     args = p.parse_args(argv)
     folder = Path(args.folder)
     folder.mkdir(parents=True, exist_ok=True)
-    cases = full_matrix() if args.cases == "full" else ci_matrix()
+    cases = trains(full_matrix() if args.cases == "full" else ci_matrix(), args.cars)
     extra = [x for item in args.set for x in ("--set", item)]
     jobs = [(c, s) for c in cases for s in ("reference", "fast")]
     with ThreadPoolExecutor(args.jobs) as pool:

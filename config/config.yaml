@@ -60,6 +60,14 @@ vehicle:                         # whole vehicle; the model halves it (one rail 
   wheel_radius: 0.43             # m
   suspension_per: side           # side: Table 1's k, c per axle box / bogie side | wheelset: per wheelset / bogie
 
+train:                           # cars of the vehicle above, one behind the other (docs/model.md, "Trains")
+  cars: 1                        # 1: the paper's single vehicle
+  car_spacing: 25.0              # m, centre to centre of neighbouring carbodies
+  carbody_masses: []             # kg per car from the head, whole vehicle; empty: vehicle.carbody_mass for every car
+  coupling: independent          # independent | coupled: a vertical spring and damper between neighbouring carbody ends
+  coupler_stiffness: 1.0e6       # N m-1, whole coupler (illustrative; no source gives one for this train)
+  coupler_damping: 1.0e4         # N s m-1, whole coupler
+
 track:                           # one rail line
   rail_youngs_modulus: 2.06e11   # N m-2
   rail_second_moment_of_area: 3.217e-5  # m4

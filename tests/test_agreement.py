@@ -31,3 +31,18 @@ def test_fast_agrees_with_reference_within_one_percent(tmp_path, capsys):
                               tmp_path / f"{agreement.name(case)}_reference.nc")
         # the same waves and irregularity: the records themselves agree, not just their extremes
         assert d["carbody_record_rms"] < 0.01, (case, d)
+
+
+@pytest.mark.agreement
+@pytest.mark.parametrize("case", [
+    {"sea": "operational", "heading": 90, "mooring": 25, "speed": 320, "seed": 0, "cars": 2},
+    {"sea": "operational", "heading": 90, "mooring": "none", "speed": 320, "seed": 0, "cars": 8},
+])
+def test_fast_agrees_with_reference_for_a_train(tmp_path, case):
+    """A train on the window that spans it, against the reference carrying every car on its whole
+    track: every car's maxima and every wheel's within the matrix's 1 %."""
+    agreement = _agreement()
+    files = [agreement.run(case, solver, tmp_path, 150.0, 300.0, []) for solver in ("fast", "reference")]
+    d = agreement.compare(*files)
+    assert all(d[m] < 0.01 for m in agreement.METRICS), d
+    assert d["carbody_record_rms"] < 0.01, d

@@ -12,12 +12,14 @@ import sftrail
 from conftest import quick_args, run_cli
 
 RUN_VARIABLES = {
-    "carbody_displacement": ("time",), "carbody_acceleration": ("time",),
-    "sft_displacement": ("time", "x"), "wheelset_displacement": ("time", "wheelset"),
-    "wheel_rail_force": ("time", "wheelset"), "max_carbody_displacement": (),
+    "carbody_displacement": ("time", "car"), "carbody_acceleration": ("time", "car"),
+    "sft_displacement": ("time", "x"), "wheelset_displacement": ("time", "car", "wheelset"),
+    "wheel_rail_force": ("time", "car", "wheelset"), "max_carbody_displacement": (),
     "max_carbody_acceleration": (), "max_sft_displacement": ("x",),
-    "sperling_index": (), "weighted_rms_acceleration": (), "wheel_load_reduction": ("wheelset",),
-    "dynamic_load_ratio": ("wheelset",), "max_wheel_load_reduction": (), "max_dynamic_load_ratio": (),
+    "car_max_carbody_displacement": ("car",), "car_max_carbody_acceleration": ("car",),
+    "sperling_index": (), "weighted_rms_acceleration": (), "car_sperling_index": ("car",),
+    "wheel_load_reduction": ("car", "wheelset"), "dynamic_load_ratio": ("car", "wheelset"),
+    "max_wheel_load_reduction": (), "max_dynamic_load_ratio": (), "static_wheel_loads": ("car", "wheelset"),
     "passage_duration": (),
 }
 
@@ -28,7 +30,7 @@ def test_run_file_contract(quick_run):
         assert ds[name].dims == dims, name
         assert ds[name].attrs["units"] and ds[name].attrs["long_name"], name
     assert ds.time.attrs["units"] == "s" and ds.x.attrs["units"] == "m"
-    assert list(ds.wheelset.values) == [1, 2, 3, 4]
+    assert list(ds.wheelset.values) == [1, 2, 3, 4] and list(ds.car.values) == [1]
     assert ds.time.values[0] == 0.0
     # output at the configured rate (200 Hz)
     assert np.diff(ds.time.values) == pytest.approx(1 / 200.0)
@@ -36,7 +38,7 @@ def test_run_file_contract(quick_run):
     assert ds.attrs["seed"] == 0
     assert "param.tunnel.mooring_spacing" in ds.attrs and len(ds.attrs["config_sha256"]) == 64
     # carbody displacement starts from its entry position; the maxima are at least the sampled ones
-    assert ds.carbody_displacement.values[0] == 0.0
+    assert np.all(ds.carbody_displacement.values[0] == 0.0)
     assert float(ds.max_carbody_displacement) >= float(np.abs(ds.carbody_displacement).max()) * (1 - 1e-6)
     assert np.all(ds.max_sft_displacement.values >= np.abs(ds.sft_displacement).max("time").values * (1 - 1e-6))
     # the passage lasts from first wheelset in to last wheelset out

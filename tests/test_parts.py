@@ -19,26 +19,53 @@ def test_hertz_law_and_its_slope():
     assert contact.static_indentation(68745.0, G) == pytest.approx(G * 68745.0 ** (2 / 3))
 
 
+def solve(gap, compliance, rail, vehicle, p, tolerance, max_iterations, block=None):
+    n = p.size
+    block = n if block is None else block
+    return contact.solve_contacts(gap, compliance, rail, vehicle, p, G, tolerance, max_iterations, block,
+                                  np.zeros((block, block)), np.zeros(n), np.zeros(n))
+
+
+def test_block_newton_of_a_train_finds_the_coupled_fixed_point():
+    """Eight wheels (two cars) whose rail couples the cars' neighbouring wheels: Newton in blocks of
+    four converges to the same forces as exact Newton on all eight, and both satisfy the Hertz
+    equations p = F(gap - C p) that scipy's root finder solves independently."""
+    from scipy.optimize import fsolve
+    rng = np.random.default_rng(5)
+    x = np.array([0.0, 2.5, 17.5, 20.0, 25.0, 27.5, 42.5, 45.0])
+    rail = 1.5e-9 * np.exp(-np.abs(x[:, None] - x[None, :]) / 1.2)      # decaying rail coupling, m/N
+    compliance = rail + np.diag(rng.uniform(1e-10, 2e-10, 8))
+    gap = rng.uniform(4e-4, 6e-4, 8)
+    hertz = lambda p: np.maximum(gap - compliance @ p, 0.0) ** 1.5 / G ** 1.5  # noqa: E731
+    exact = fsolve(lambda p: p - hertz(p), np.full(8, 7e4), xtol=1e-13)
+    results = []
+    for block in (8, 4):
+        p = np.full(8, 7e4)
+        iterations, change = solve(gap, compliance, rail, np.zeros((0, 8)), p, 1e-13, 100, block)
+        assert 0 < iterations < 100 and change < 1e-13
+        results.append(p)
+    np.testing.assert_allclose(results[0], exact, rtol=1e-8)
+    np.testing.assert_allclose(results[1], exact, rtol=1e-8)
+    assert contact.newton_block(4, 1) == 4 and contact.newton_block(32, 8) == 4
+
+
 def test_one_contact_on_a_spring_solves_its_scalar_equation():
     """One wheel, compliance c (track + wheel) and free gap g: p = ((g - c p) / G)^1.5, whose root
     brentq finds independently; Newton stops by Eq. 20 on c dp."""
     c, gap = 1.2e-8, 1.5e-3
     exact = brentq(lambda p: p - (max(gap - c * p, 0.0) / G) ** 1.5, 0.0, gap / c)
     p = np.array([5e4])
-    iterations, change = contact.solve_contacts(np.array([gap]), np.array([[c]]), np.array([[c]]), np.zeros((0, 1)),
-                                                p, G, 1e-12, 50, np.zeros((1, 5)))
+    iterations, change = solve(np.array([gap]), np.array([[c]]), np.array([[c]]), np.zeros((0, 1)), p, 1e-12, 50)
     assert 0 < iterations < 20 and change < 1e-12
     assert p[0] == pytest.approx(exact, rel=1e-9)
 
 
 def test_a_wheel_above_the_rail_carries_nothing_and_a_hopeless_iteration_says_so():
     p = np.array([1e4])
-    iterations, _ = contact.solve_contacts(np.array([-1e-3]), np.array([[1e-8]]), np.array([[1e-8]]),
-                                           np.zeros((0, 1)), p, G, 1e-10, 50, np.zeros((1, 5)))
+    iterations, _ = solve(np.array([-1e-3]), np.array([[1e-8]]), np.array([[1e-8]]), np.zeros((0, 1)), p, 1e-10, 50)
     assert iterations > 0 and p[0] == 0.0
     p = np.array([0.0])
-    iterations, change = contact.solve_contacts(np.array([2e-3]), np.array([[1e-8]]), np.array([[1e-8]]),
-                                                np.zeros((0, 1)), p, G, 1e-30, 2, np.zeros((1, 5)))
+    iterations, change = solve(np.array([2e-3]), np.array([[1e-8]]), np.array([[1e-8]]), np.zeros((0, 1)), p, 1e-30, 2)
     assert iterations == contact.NOT_CONVERGED and change > 0
 
 
@@ -100,3 +127,65 @@ def test_the_kernel_cache_is_dropped_when_a_part_changes(monkeypatch, tmp_path):
     assert (tmp_path / fast.STAMP).read_text() == fast.parts_digest()
     monkeypatch.setattr(fast, "parts_digest", lambda: "a part changed")
     assert fast.refresh_cache() is True and len(flushed) == 4
+
+
+def test_the_vehicle_parts_march_a_coupled_train_as_newmark_does():
+    """The kernel's vehicle half-steps (free response, then the wheel forces through the compliance)
+    against a dense Newmark march of M q'' + C q' + K q = g + B p(t), for a coupled train of unequal
+    cars (dense inverse, block-tridiagonal damping: the row spans skip nothing that is not zero)."""
+    from conftest import model
+    from sftrail import vehicle
+
+    m = model("train.cars=3", "train.coupling=coupled", "train.carbody_masses=[60000, 40000, 45000]")
+    vm = vehicle.train_matrices(m.vehicle, m.train, 0.0)   # no weight: the motion is all the forces'
+    dt, n_steps, w = 5e-4, 400, vm.wheel_dofs.size
+    nm = newmark.Newmark(dt)
+    inverse = np.linalg.inv(nm.effective(vm.stiffness, vm.damping, vm.mass))
+    compliance = np.ascontiguousarray(inverse[:, vm.wheel_dofs])
+    rng = np.random.default_rng(2)
+    phase, amplitude = rng.uniform(0, 2 * np.pi, w), rng.uniform(1e3, 5e3, w)
+    p_of = lambda t: amplitude * np.sin(2 * np.pi * 7.0 * t + phase) * (t > 0)  # noqa: E731
+    q = np.zeros(vm.gravity_load.size)
+    mass = np.diag(vm.mass).copy()
+    train = fast.Train(vm.wheel_dofs, vm.carbody_dofs, vm.bounce_dofs, inverse, compliance, mass,
+                       np.ascontiguousarray(vm.damping), vm.gravity_load.copy(), q.copy(), np.zeros(q.size),
+                       np.zeros(q.size), q.copy(), q[vm.carbody_dofs].copy(), 1.0, fast._spans(inverse),
+                       fast._spans(vm.damping), fast._spans(compliance))
+    steps = fast.Steps(n_steps, dt, nm.coefficients(), 1, 0.0, np.zeros(w), 0.0, 1.0, 1, nm.coefficients())
+    scratch = [np.empty(q.size) for _ in range(5)]
+    marched = [q.copy()]
+    for step in range(1, n_steps + 1):
+        fast._free_vehicle(steps, train, *scratch[:3], scratch[3])
+        assert fast._finish_vehicle(steps, train, scratch[3], p_of(step * dt), scratch[4]) == -1
+        marched.append(train.q.copy())
+    b = np.zeros((q.size, w))
+    b[vm.wheel_dofs, np.arange(w)] = 1.0
+    dense, _ = newmark.integrate_linear(vm.mass, vm.damping, vm.stiffness, lambda t: vm.gravity_load + b @ p_of(t),
+                                        q, np.zeros(q.size), dt, n_steps)
+    motion = np.abs(dense - q).max()
+    assert motion > 1e-5                                  # the forces move the train
+    np.testing.assert_allclose(np.array(marched), dense, rtol=0, atol=1e-10 * motion)   # round-off over 400 steps
+
+
+def test_the_windows_inverse_band_holds_the_inverse_to_its_reach():
+    from conftest import model
+    from sftrail import window
+    from sftrail.banded import BandedCholesky
+
+    m = model(quick=False)
+    win = window.track_window(m.track, 0.6, 120)
+    chol = BandedCholesky(newmark.Newmark(5e-4).effective(win.stiffness, win.damping, win.mass))
+    dense = np.linalg.inv(newmark.Newmark(5e-4).effective(win.stiffness, win.damping, win.mass).toarray())
+    middle = win.rail_rows[win.rail_rows.shape[0] // 2]
+    reach = fast._reach(chol, middle[middle >= 0])
+    assert 0 < reach < win.n // 4                         # a band, not the whole matrix
+    band = fast._band_of_inverse(chol, reach, chunk=37)   # chunks that do not divide n
+    i, d = np.indices(band.shape)
+    j = i + d - reach
+    inside = (j >= 0) & (j < win.n)
+    np.testing.assert_allclose(band[inside], dense[i[inside], j[inside]], rtol=1e-9, atol=1e-12 * np.abs(dense).max())
+    assert not band[~inside].any()
+    # beyond the reach of a middle rail row the inverse is below the tolerance of its diagonal
+    r = int(middle[middle >= 0][0])
+    far = np.abs(np.arange(win.n) - r) > reach
+    assert np.all(np.abs(dense[r, far]) <= 1e-16 * abs(dense[r, r]))   # 1e-17 by the banded solve; LAPACK inv differs at round-off

@@ -174,10 +174,10 @@ def test_the_random_wheel_force_has_the_receptance_solutions_standard_deviation(
     m = land(320, "fast", 1500.0, *extra)
     sigma, _ = receptance.random_forces(m)
     smooth = outputs.simulate(land(320, "fast", 1500.0, *extra, "irregularity.spectrum=none"))
-    base, t = smooth.variables["wheel_rail_force"].data, smooth.variables["time"].data
+    base, t = smooth.variables["wheel_rail_force"].data[:, 0], smooth.variables["time"].data   # one car
     keep = (t * m.run.speed > receptance.STEADY_FROM) & (t * m.run.speed < 1500.0)
     variance = np.zeros(4)
     for seed in (0, 1):
         run = outputs.simulate(land(320, "fast", 1500.0, *extra, f"run.seed={seed}"))
-        variance += np.var((run.variables["wheel_rail_force"].data - base)[keep], axis=0) / 2
+        variance += np.var((run.variables["wheel_rail_force"].data[:, 0] - base)[keep], axis=0) / 2
     assert relative(np.sqrt(variance), sigma) < 0.04

@@ -23,7 +23,7 @@ EXIT_USAGE = 2
 SIMULATE_KEYS = {
     "heading": "sea.heading", "speed": "run.speed", "depth": "tunnel.depth", "seed": "run.seed",
     "drag_coefficient": "hydrodynamics.drag_coefficient", "length": "tunnel.length",
-    "pre_run": "run.pre_run", "duration": "run.duration", "solver": "numerics.solver",
+    "pre_run": "run.pre_run", "duration": "run.duration", "solver": "numerics.solver", "cars": "train.cars",
 }
 
 
@@ -74,6 +74,7 @@ def parser() -> Parser:
     s.add_argument("--length", help="m, tunnel length")
     s.add_argument("--pre-run", help="s of waves before the vehicle enters")
     s.add_argument("--points", help="comma-separated observation points, m")
+    s.add_argument("--cars", help="cars in the train (train.* sets spacing, masses, coupling)")
     s.add_argument("--no-train", action="store_true", help="tunnel and track under waves only")
     s.add_argument("--duration", help="s, record length with --no-train")
     s.add_argument("--solver", help="fast (default) or reference (the paper's discretisation)")

@@ -86,32 +86,34 @@ def solve_linear(a, b, x):
 
 @njit(cache=True, nogil=True, inline="always")
 def solve_contacts(gap, compliance, rail_compliance, vehicle_compliance, p, hertz_constant, tolerance,
-                   max_iterations, work):
+                   max_iterations, block, jac, res, dp):
     """The Hertz contacts of one step by Newton's method (Eqs. 17, 20), in place on ``p``.
 
     The contact forces p (W,) satisfy p = F(gap - compliance p) with F the Hertz law, where
     ``compliance`` (W, W) is the rail's plus the vehicle's displacement per unit wheel force.
     Newton iterates from the given p until the largest change of the rail under the wheels
     (``rail_compliance`` dp) and of every vehicle DOF (``vehicle_compliance`` (V, W) dp) is
-    below ``tolerance`` (m, Eq. 20); p ends as the Hertz force of the final indentation.
-    ``work``: (W, W + 4) scratch. Returns (iterations, last change); iterations NOT_CONVERGED
-    when ``max_iterations`` did not reach the tolerance.
+    below ``tolerance`` (m, Eq. 20); p ends as the Hertz force of the final indentation. The
+    Jacobian is solved in diagonal blocks of ``block`` wheels (a car's four; all W for one car,
+    exact Newton): the residual always couples every wheel, so the fixed point is the same, and
+    with independent cars the blocks are the whole Jacobian. ``jac`` (block, block), ``res``,
+    ``dp`` (W,): scratch. Returns (iterations, last change); NOT_CONVERGED iterations when
+    ``max_iterations`` did not reach the tolerance.
     """
     n = p.size
-    jac = work[:, :n]
-    res = work[:, n]
-    dp = work[:, n + 1]
     change = 0.0
     for iteration in range(1, max_iterations + 1):
-        for i in range(n):
-            d = gap[i]
-            for j in range(n):
-                d -= compliance[i, j] * p[j]
-            res[i] = p[i] - hertz(d, hertz_constant)
-            kh = hertz_slope(d, hertz_constant)
-            for j in range(n):
-                jac[i, j] = (1.0 if i == j else 0.0) + kh * compliance[i, j]
-        solve_linear(jac, res, dp)
+        for first in range(0, n, block):
+            last = min(first + block, n)
+            for i in range(first, last):
+                d = gap[i]
+                for j in range(n):
+                    d -= compliance[i, j] * p[j]
+                res[i] = p[i] - hertz(d, hertz_constant)
+                kh = hertz_slope(d, hertz_constant)
+                for j in range(first, last):
+                    jac[i - first, j - first] = (1.0 if i == j else 0.0) + kh * compliance[i, j]
+            solve_linear(jac[:last - first, :last - first], res[first:last], dp[first:last])
         for i in range(n):
             p[i] += dp[i]
         change = 0.0
@@ -135,6 +137,15 @@ def solve_contacts(gap, compliance, rail_compliance, vehicle_compliance, p, hert
                 p[i] = res[i]
             return iteration, change
     return NOT_CONVERGED, change
+
+
+WHEELS_PER_CAR = 4
+
+
+def newton_block(wheels: int, cars: int) -> int:
+    """Wheels per diagonal block of the contact Jacobian (``solve_contacts``): all of them for one
+    car (exact Newton, as for the paper's vehicle), a car's four in a train (cost linear in the cars)."""
+    return wheels if cars == 1 else WHEELS_PER_CAR
 
 
 @njit(cache=True, nogil=True, inline="always")

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import hashlib
 import time as clock
+from collections import namedtuple
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -100,301 +101,372 @@ def _cubic_in_time(theta, step, u0, v0, u1, v1):
             + (3 * t2 - 2 * t3) * u1 + (t3 - t2) * step * v1)
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
-def _kernel(
-    # time
-    n_steps, dt, newmark, stride, speed, offsets,
-    # window
-    w_factor, w_inv, reach, wm_p, wm_i, wm_d, wc_p, wc_i, wc_d, rail_rows, ballast_rows, shift_source,
-    rail_element, sleeper_spacing, margin, x_window0, subgrade_k, subgrade_c,
-    u_w, v_w, a_w,
-    # tube
-    has_tube, t_factor, tk_p, tk_i, tk_d, tm_p, tm_i, tm_d, tc_p, tc_i, tc_d, t_newmark, substeps,
-    t_element, t_elements, t_row, u_t, v_t, a_t, f_static,
-    wave_u, wave_v, wave_t0, wave_step, point_rows, point_w, wave_points_u, wave_points_v,
-    # vehicle and contact
-    av_inv, hq, v_mass, v_damp, gravity_load, q, qd, qdd, force, hertz, tol, max_iterations, limit,
-    profile_values, profile_spacing, fade_length,
-    # records
-    rec_t, rec_zc, rec_ac, rec_sft, rec_zw, rec_p, max_sft, p_max, p_min, loss_steps, loss_events, summary,
-):
-    a0, a1, a2, a3, a4, a5 = newmark[0], newmark[1], newmark[2], newmark[3], newmark[4], newmark[5]
-    ta2, ta3, ta4, ta5, tdt = t_newmark[2], t_newmark[3], t_newmark[4], t_newmark[5], t_newmark[6]
-    nw = u_w.size
-    nt = u_t.size
-    n_points = max_sft.size
-    hm = np.empty(nw)
-    hc = np.empty(nw)
-    rhs = np.empty(nw)
-    t_rhs = np.empty(nt)
-    hmt = np.empty(nt)
-    hct = np.empty(nt)
-    u_t1 = u_t.copy()
-    v_t1 = v_t.copy()
-    a_t1 = a_t.copy()
-    f_acc = np.zeros(nt)
-    f_prev = f_static.copy()
-    f_last = f_static.copy()
-    f_next = f_static.copy()
-    swap = np.empty(nw)
-    train_points = np.zeros((max_sft.size, 4))
-    load_rows = np.zeros(16, dtype=np.int64)
-    load_scale = np.zeros(16)
-    sleeper_rows = np.zeros((ballast_rows.size, 4), dtype=np.int64)
-    sleeper_w = np.zeros((ballast_rows.size, 4))
-    sleeper_on = np.zeros(ballast_rows.size, dtype=np.bool_)
-    moved = True
-    rows = np.zeros((4, 4), dtype=np.int64)     # window rows (wheel, a), -1 if held
-    wts = np.zeros((4, 4))
-    hw = np.zeros(4)
-    tr = np.zeros(4, dtype=np.int64)
-    tw = np.zeros(4)
-    base = np.zeros(4)
-    g = np.zeros((4, 4))
-    comp = np.zeros((4, 4))
-    work = np.zeros((4, 8))
-    gap = np.zeros(4)
-    p = np.zeros(4)
-    in_contact = np.ones(4, dtype=np.bool_)
-    hmv = np.empty(10)
-    q_start = q.copy()
-    hcv = np.empty(10)
-    rv = np.empty(10)
-    q0 = np.empty(10)
-    q1 = np.empty(10)
-    x_window = x_window0
-    carbody0 = summary[0]
-    max_zc = 0.0
-    max_ac = 0.0
-    worst = 0
-    n_sleepers = ballast_rows.size
-    rail_nodes = rail_rows.shape[0]
-    tau = tdt
-    t_interval0 = 0.0
+# ---- the state of a passage, grouped (numba named tuples of arrays: nothing at run time) ----
 
-    for step in range(1, n_steps + 1):
-        t1 = step * dt
-        # ---- tube under the train: one Newmark step per `substeps`, force extrapolated
-        if has_tube and (step - 1) % substeps == 0:
-            if step > 1:
-                for i in range(nt):
-                    f_prev[i] = f_last[i]
-                    f_last[i] = f_acc[i] / substeps
-                    f_acc[i] = 0.0
-                    u_t[i] = u_t1[i]
-                    v_t[i] = v_t1[i]
-                    a_t[i] = a_t1[i]
-            for i in range(nt):
-                f_next[i] = f_last[i] + 1.5 * (f_last[i] - f_prev[i])
-                hmt[i] = ta2 * v_t[i] + ta3 * a_t[i]
-                hct[i] = ta4 * v_t[i] + ta5 * a_t[i]
-                t_rhs[i] = f_next[i]
-            _csr_axpy(tk_p, tk_i, tk_d, u_t, t_rhs, -1.0)
-            _csr_axpy(tm_p, tm_i, tm_d, hmt, t_rhs, 1.0)
-            _csr_axpy(tc_p, tc_i, tc_d, hct, t_rhs, 1.0)
-            _band_solve(t_factor, t_rhs)
-            for i in range(nt):   # incremental form: the step's displacement increment from zero
-                u_t1[i] = u_t[i] + t_rhs[i]
-                v_t1[i], a_t1[i] = end_of_step(t_newmark, 0.0, v_t[i], a_t[i], t_rhs[i])
-            t_interval0 = (step - 1) * dt
-            for k in range(n_points):
-                pu0 = pv0 = pu1 = pv1 = 0.0
-                for a in range(4):
-                    r = point_rows[k, a]
-                    pu0 += point_w[k, a] * u_t[r]
-                    pv0 += point_w[k, a] * v_t[r]
-                    pu1 += point_w[k, a] * u_t1[r]
-                    pv1 += point_w[k, a] * v_t1[r]
-                train_points[k, 0] = pu0
-                train_points[k, 1] = pv0
-                train_points[k, 2] = pu1
-                train_points[k, 3] = pv1
+Steps = namedtuple("Steps", "n dt newmark stride speed offsets wave_t0 wave_step substeps tube_newmark")
+Window = namedtuple("Window", "factor band reach mass damping rail_rows ballast_rows shift element sleeper margin "
+                              "subgrade_k subgrade_c u v a x")
+Tube = namedtuple("Tube", "present factor stiffness mass damping element elements row u v a f_static "
+                          "wave_u wave_v point_rows point_w wave_pu wave_pv")
+Train = namedtuple("Train", "wheel_dofs carbody_dofs bounce_dofs effective_inverse compliance mass damping gravity "
+                            "q qd qdd q_start carbody0 limit inverse_span damping_span compliance_span")
+Contacts = namedtuple("Contacts", "hertz tolerance max_iterations block pairs profile spacing fade force")
+Records = namedtuple("Records", "t zc ac sft zw p max_sft p_max p_min loss_steps loss_events max_zc max_ac summary")
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _inverse(band, reach, i, j):
+    """Entry (i, j) of the window's inverse effective matrix, from its band (zero beyond ``reach``)."""
+    d = j - i
+    if d > reach or d < -reach:
+        return 0.0
+    return band[i, d + reach]
+
+
+@njit(cache=True, nogil=True)
+def _tube_step(s, tube, step, f_acc, f_prev, f_last, u1, v1, a1, rhs, hm, hc, points):
+    """The tube's Newmark step under the window's subgrade forces (every ``substeps`` steps): the
+    force extrapolated linearly from the two previous intervals' averages (an explicit coupling);
+    the observation points' train part at both ends of the step, for the cubic in time."""
+    nt = tube.u.size
+    if step > 1:
+        for i in range(nt):
+            f_prev[i] = f_last[i]
+            f_last[i] = f_acc[i] / s.substeps
+            f_acc[i] = 0.0
+            tube.u[i] = u1[i]
+            tube.v[i] = v1[i]
+            tube.a[i] = a1[i]
+    tn = s.tube_newmark
+    for i in range(nt):
+        hm[i] = tn[2] * tube.v[i] + tn[3] * tube.a[i]
+        hc[i] = tn[4] * tube.v[i] + tn[5] * tube.a[i]
+        rhs[i] = f_last[i] + 1.5 * (f_last[i] - f_prev[i])
+    _csr_axpy(tube.stiffness[0], tube.stiffness[1], tube.stiffness[2], tube.u, rhs, -1.0)
+    _csr_axpy(tube.mass[0], tube.mass[1], tube.mass[2], hm, rhs, 1.0)
+    _csr_axpy(tube.damping[0], tube.damping[1], tube.damping[2], hc, rhs, 1.0)
+    _band_solve(tube.factor, rhs)
+    for i in range(nt):   # incremental form: the step's displacement increment from zero
+        u1[i] = tube.u[i] + rhs[i]
+        v1[i], a1[i] = end_of_step(tn, 0.0, tube.v[i], tube.a[i], rhs[i])
+    for k in range(points.shape[0]):
+        pu0 = pv0 = pu1 = pv1 = 0.0
+        for a in range(4):
+            r = tube.point_rows[k, a]
+            pu0 += tube.point_w[k, a] * tube.u[r]
+            pv0 += tube.point_w[k, a] * tube.v[r]
+            pu1 += tube.point_w[k, a] * u1[r]
+            pv1 += tube.point_w[k, a] * v1[r]
+        points[k, 0] = pu0
+        points[k, 1] = pv0
+        points[k, 2] = pu1
+        points[k, 3] = pv1
+
+
+@njit(cache=True, nogil=True)
+def _wheel_weights(s, win, tube, t1, theta_w, ig, theta_t, u1, v1, rows, wts, base, hw, tr, tw):
+    """Each wheel's rail rows and Hermite weights in the window (-1: a held end), and its base: the
+    tube's wave response and train part under it (zero off the tube)."""
+    rail_nodes = win.rail_rows.shape[0]
+    for i in range(s.offsets.size):
+        x = s.offsets[i] + s.speed * t1
+        sx = (x - win.x[0]) / win.element
+        e = min(int(sx), rail_nodes - 2)
+        hermite(sx - e, win.element, hw)
+        for a in range(4):
+            rows[i, a] = win.rail_rows[e + a // 2, a % 2]
+            wts[i, a] = hw[a]
+        base[i] = 0.0
+        if tube.present and _tube_weights(x, tube.element, tube.elements, tube.row, tr, tw):
+            for a in range(4):
+                r = tr[a]
+                wave = _cubic_in_time(theta_w, s.wave_step, tube.wave_u[r, ig], tube.wave_v[r, ig],
+                                      tube.wave_u[r, ig + 1], tube.wave_v[r, ig + 1])
+                train = _cubic_in_time(theta_t, s.tube_newmark[6], tube.u[r], tube.v[r], u1[r], v1[r])
+                base[i] += tw[a] * (wave + train)
+
+
+@njit(cache=True, nogil=True)
+def _free_window(s, win, hm, hc, rhs):
+    """The window's displacement at the step's end without this step's wheel forces (total form)."""
+    nm = s.newmark
+    for i in range(win.u.size):
+        hm[i] = nm[0] * win.u[i] + nm[2] * win.v[i] + nm[3] * win.a[i]
+        hc[i] = nm[1] * win.u[i] + nm[4] * win.v[i] + nm[5] * win.a[i]
+        rhs[i] = 0.0
+    _csr_axpy(win.mass[0], win.mass[1], win.mass[2], hm, rhs, 1.0)
+    _csr_axpy(win.damping[0], win.damping[1], win.damping[2], hc, rhs, 1.0)
+    _band_solve(win.factor, rhs)
+
+
+@njit(cache=True, nogil=True)
+def _free_vehicle(s, train, hmv, hcv, rv, q0):
+    """The vehicle's displacements at the step's end without this step's wheel forces (each row of
+    the matrices over its ``*_span`` of columns: a car's own for independent cars)."""
+    nm = s.newmark
+    n = train.q.size
+    for k in range(n):
+        hmv[k] = nm[0] * train.q[k] + nm[2] * train.qd[k] + nm[3] * train.qdd[k]
+        hcv[k] = nm[1] * train.q[k] + nm[4] * train.qd[k] + nm[5] * train.qdd[k]
+    for k in range(n):
+        acc = train.gravity[k] + train.mass[k] * hmv[k]
+        for l in range(train.damping_span[k, 0], train.damping_span[k, 1]):
+            acc += train.damping[k, l] * hcv[l]
+        rv[k] = acc
+    for k in range(n):
+        acc = 0.0
+        for l in range(train.inverse_span[k, 0], train.inverse_span[k, 1]):
+            acc += train.effective_inverse[k, l] * rv[l]
+        q0[k] = acc
+
+
+@njit(cache=True, nogil=True)
+def _contact_problem(s, win, train, contacts, t1, rows, wts, base, rhs, q0, g, comp, gap):
+    """The condensed contact problem of the step: the free gap of each wheel and the rail's (``g``,
+    wheel pairs within the inverse's reach) plus the vehicle's compliance between the wheels."""
+    w_count = s.offsets.size
+    for i in range(w_count):
+        y = base[i]
+        for a in range(4):
+            r = rows[i, a]
+            if r >= 0:
+                y += wts[i, a] * rhs[r]
+        gap[i] = y + profile_value(s.offsets[i] + s.speed * t1, contacts.profile, contacts.spacing,
+                                   contacts.fade) - q0[train.wheel_dofs[i]]
+        for j in range(w_count):
+            g[i, j] = 0.0
+    for n in range(contacts.pairs.shape[0]):
+        i, j = contacts.pairs[n, 0], contacts.pairs[n, 1]
+        acc = 0.0
+        for a in range(4):
+            ra = rows[i, a]
+            if ra < 0:
+                continue
+            for b in range(4):
+                rb = rows[j, b]
+                if rb >= 0:
+                    acc += wts[i, a] * wts[j, b] * _inverse(win.band, win.reach, ra, rb)
+        g[i, j] = acc
+    for i in range(w_count):
+        for j in range(w_count):
+            comp[i, j] = g[i, j] + train.compliance[train.wheel_dofs[i], j]
+
+
+@njit(cache=True, nogil=True)
+def _finish_window(s, win, rows, wts, p, rhs):
+    """The window's state at the step's end: the free response less the wheel forces' responses
+    (each within the inverse's reach of its rail DOF), then the Newmark update."""
+    band, reach = win.band, win.reach
+    nw = win.u.size
+    for i in range(s.offsets.size):
+        for a in range(4):
+            r = rows[i, a]
+            if r < 0:
+                continue
+            scale = p[i] * wts[i, a]
+            for k in range(max(0, r - reach), min(nw, r + reach + 1)):
+                rhs[k] -= scale * band[r, k - r + reach]
+    for k in range(nw):
+        win.v[k], win.a[k] = end_of_step(s.newmark, win.u[k], win.v[k], win.a[k], rhs[k])
+        win.u[k] = rhs[k]
+
+
+@njit(cache=True, nogil=True)
+def _finish_vehicle(s, train, q0, p, q1):
+    """The vehicle's state at the step's end: the free response plus the wheel forces'; False if a
+    displacement left ``limit`` of its static place (diverged, or not finite)."""
+    n = train.q.size
+    for k in range(n):
+        acc = q0[k]
+        for j in range(train.compliance_span[k, 0], train.compliance_span[k, 1]):
+            acc += train.compliance[k, j] * p[j]
+        q1[k] = acc
+    for k in range(n):
+        train.qd[k], train.qdd[k] = end_of_step(s.newmark, train.q[k], train.qd[k], train.qdd[k], q1[k])
+        train.q[k] = q1[k]
+    for k in train.bounce_dofs:      # from their static place; pitch is in radians
+        if not abs(train.q[k] - train.q_start[k]) <= train.limit:   # also catches NaN
+            return k
+    return -1
+
+
+@njit(cache=True, nogil=True)
+def _subgrade_forces(win, tube, sleeper_rows, sleeper_w, sleeper_on, moved, f_acc):
+    """The window's subgrade forces on the tube, accumulated over the tube's step."""
+    if moved:   # the sleepers' places on the tube change only when the window moves
+        for j in range(win.ballast_rows.size):
+            sleeper_on[j] = _tube_weights(win.x[0] + j * win.sleeper, tube.element, tube.elements, tube.row,
+                                          sleeper_rows[j], sleeper_w[j])
+    for j in range(win.ballast_rows.size):
+        if sleeper_on[j]:
+            r = win.ballast_rows[j]
+            f = win.subgrade_k * win.u[r] + win.subgrade_c * win.v[r]
+            for a in range(4):
+                f_acc[sleeper_rows[j, a]] += sleeper_w[j, a] * f
+
+
+@njit(cache=True, nogil=True)
+def _move_window(s, win, t1, swap):
+    """Move the window one bay when the last wheel has passed one more sleeper; True if it moved."""
+    if s.offsets[-1] + s.speed * t1 - win.margin < win.x[0] + win.sleeper:
+        return False
+    win.x[0] += win.sleeper
+    for arr in (win.u, win.v, win.a):
+        for k in range(arr.size):
+            src = win.shift[k]
+            swap[k] = arr[src] if src >= 0 else 0.0
+        for k in range(arr.size):
+            arr[k] = swap[k]
+    return True
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _kernel(s, win, tube, train, contacts, rec):
+    """The passage, step by step: tube sub-step, wheel weights, free window, free vehicle, contact
+    Newton (Eqs. 17, 20), the ends of the step, the subgrade forces on the tube, records."""
+    nw, nt, n_points = win.u.size, tube.u.size, rec.max_sft.size
+    w_count, n_cars = s.offsets.size, train.carbody_dofs.size
+    hm, hc, rhs, swap = np.empty(nw), np.empty(nw), np.empty(nw), np.empty(nw)
+    t_rhs, hmt, hct = np.empty(nt), np.empty(nt), np.empty(nt)
+    u_t1, v_t1, a_t1 = tube.u.copy(), tube.v.copy(), tube.a.copy()
+    f_acc = np.zeros(nt)
+    f_prev, f_last = tube.f_static.copy(), tube.f_static.copy()
+    train_points = np.zeros((n_points, 4))
+    n_sleepers = win.ballast_rows.size
+    sleeper_rows = np.zeros((n_sleepers, 4), dtype=np.int64)
+    sleeper_w = np.zeros((n_sleepers, 4))
+    sleeper_on = np.zeros(n_sleepers, dtype=np.bool_)
+    rows = np.zeros((w_count, 4), dtype=np.int64)
+    wts = np.zeros((w_count, 4))
+    base, gap, p = np.zeros(w_count), np.zeros(w_count), np.zeros(w_count)
+    g, comp = np.zeros((w_count, w_count)), np.zeros((w_count, w_count))
+    jac, res, dp = np.zeros((contacts.block, contacts.block)), np.zeros(w_count), np.zeros(w_count)
+    hw, tr, tw = np.zeros(4), np.zeros(4, dtype=np.int64), np.zeros(4)
+    in_contact = np.ones(w_count, dtype=np.bool_)
+    nv = train.q.size
+    hmv, hcv, rv, q0, q1 = np.empty(nv), np.empty(nv), np.empty(nv), np.empty(nv), np.empty(nv)
+    moved = True
+    worst = 0
+    tau = s.tube_newmark[6]   # the tube's step, s
+    t_interval0 = 0.0
+    for step in range(1, s.n + 1):
+        t1 = step * s.dt
+        if tube.present and (step - 1) % s.substeps == 0:
+            _tube_step(s, tube, step, f_acc, f_prev, f_last, u_t1, v_t1, a_t1, t_rhs, hmt, hct, train_points)
+            t_interval0 = (step - 1) * s.dt
         theta_t = (t1 - t_interval0) / tau
-        # wave grid position
-        sg = (t1 - wave_t0) / wave_step
+        sg = (t1 - s.wave_t0) / s.wave_step
         ig = int(sg)
         theta_w = sg - ig
-
-        # ---- wheels: window rows, tube rows, base displacement
-        for i in range(4):
-            x = offsets[i] + speed * t1
-            s = (x - x_window) / rail_element
-            e = min(int(s), rail_nodes - 2)
-            hermite(s - e, rail_element, hw)
-            for a in range(4):
-                node = e + a // 2
-                rows[i, a] = rail_rows[node, a % 2]
-                wts[i, a] = hw[a]
-            base[i] = 0.0
-            if has_tube and _tube_weights(x, t_element, t_elements, t_row, tr, tw):
-                for a in range(4):
-                    r = tr[a]
-                    wave = _cubic_in_time(theta_w, wave_step, wave_u[r, ig], wave_v[r, ig],
-                                          wave_u[r, ig + 1], wave_v[r, ig + 1])
-                    train = _cubic_in_time(theta_t, tau, u_t[r], v_t[r], u_t1[r], v_t1[r])
-                    base[i] += tw[a] * (wave + train)
-
-        # ---- window: response without the contact forces of this step (total form)
-        for i in range(nw):
-            hm[i] = a0 * u_w[i] + a2 * v_w[i] + a3 * a_w[i]
-            hc[i] = a1 * u_w[i] + a4 * v_w[i] + a5 * a_w[i]
-            rhs[i] = 0.0
-        _csr_axpy(wm_p, wm_i, wm_d, hm, rhs, 1.0)
-        _csr_axpy(wc_p, wc_i, wc_d, hc, rhs, 1.0)
-        _band_solve(w_factor, rhs)            # rhs now holds the free response u0
-
-        # rail compliance at the wheels and the free gap
-        for i in range(4):
-            y = base[i]
-            for a in range(4):
-                r = rows[i, a]
-                if r >= 0:
-                    y += wts[i, a] * rhs[r]
-            gap[i] = y + profile_value(offsets[i] + speed * t1, profile_values, profile_spacing, fade_length)
-            for j in range(4):
-                acc = 0.0
-                for a in range(4):
-                    ra = rows[i, a]
-                    if ra < 0:
-                        continue
-                    for b in range(4):
-                        rb = rows[j, b]
-                        if rb >= 0:
-                            acc += wts[i, a] * wts[j, b] * w_inv[ra, rb]
-                g[i, j] = acc
-        # vehicle without the contact forces
-        for k in range(10):
-            hmv[k] = a0 * q[k] + a2 * qd[k] + a3 * qdd[k]
-            hcv[k] = a1 * q[k] + a4 * qd[k] + a5 * qdd[k]
-        for k in range(10):
-            acc = gravity_load[k] + v_mass[k] * hmv[k]
-            for l in range(10):
-                acc += v_damp[k, l] * hcv[l]
-            rv[k] = acc
-        for k in range(10):
-            acc = 0.0
-            for l in range(10):
-                acc += av_inv[k, l] * rv[l]
-            q0[k] = acc
-        for i in range(4):
-            gap[i] -= q0[6 + i]
-            for j in range(4):
-                comp[i, j] = g[i, j] + hq[6 + i, j]
-
-        # ---- Newton on the four Hertz contacts (Eq. 17), stopped by Eq. 20
-        for i in range(4):
-            p[i] = force[i]
+        _wheel_weights(s, win, tube, t1, theta_w, ig, theta_t, u_t1, v_t1, rows, wts, base, hw, tr, tw)
+        _free_window(s, win, hm, hc, rhs)
+        _free_vehicle(s, train, hmv, hcv, rv, q0)
+        _contact_problem(s, win, train, contacts, t1, rows, wts, base, rhs, q0, g, comp, gap)
+        for i in range(w_count):
+            p[i] = contacts.force[i]
             if not np.isfinite(gap[i]):
-                summary[1] = t1
+                rec.summary[0] = t1
                 return NON_FINITE
-        iteration, change = solve_contacts(gap, comp, g, hq, p, hertz, tol, max_iterations, work)
+        iteration, change = solve_contacts(gap, comp, g, train.compliance, p, contacts.hertz, contacts.tolerance,
+                                           contacts.max_iterations, contacts.block, jac, res, dp)
         if iteration == NOT_CONVERGED:
-            summary[1] = t1
-            summary[2] = change
+            rec.summary[0] = t1
+            rec.summary[1] = change
             return CONTACT_FAILED
         worst = max(worst, iteration)
-
-        # ---- finish the step: window, vehicle, Newmark updates
-        n_loads = 0
-        lo, hi = nw, 0
-        for i in range(4):
-            for a in range(4):
-                r = rows[i, a]
-                if r >= 0:
-                    load_rows[n_loads] = r
-                    load_scale[n_loads] = p[i] * wts[i, a]
-                    n_loads += 1
-                    lo = min(lo, max(0, r - reach))
-                    hi = max(hi, min(nw, r + reach + 1))
-        for k in range(nw):
-            uk = rhs[k]
-            if lo <= k < hi:
-                for q_ in range(n_loads):
-                    uk -= load_scale[q_] * w_inv[load_rows[q_], k]
-            v_w[k], a_w[k] = end_of_step(newmark, u_w[k], v_w[k], a_w[k], uk)
-            u_w[k] = uk
-        for k in range(10):
-            acc = q0[k]
-            for j in range(4):
-                acc += hq[k, j] * p[j]
-            q1[k] = acc
-        for k in range(10):
-            qd[k], qdd[k] = end_of_step(newmark, q[k], qd[k], qdd[k], q1[k])
-            q[k] = q1[k]
-        for i in range(4):
-            force[i] = p[i]
-        for k in (0, 2, 4, 6, 7, 8, 9):  # bounce DOFs (m) from their static place; pitch is in radians
-            if not abs(q[k] - q_start[k]) <= limit:   # also catches NaN
-                summary[1] = t1
-                summary[2] = q[k] - q_start[k]
-                return DIVERGED
-
-        # ---- subgrade forces on the tube, averaged over the tube step
-        if has_tube:
-            if moved:  # the sleepers' places on the tube change only when the window moves
-                for j in range(n_sleepers):
-                    sleeper_on[j] = _tube_weights(x_window + j * sleeper_spacing, t_element, t_elements, t_row,
-                                                  sleeper_rows[j], sleeper_w[j])
-                moved = False
-            for j in range(n_sleepers):
-                if sleeper_on[j]:
-                    r = ballast_rows[j]
-                    f = subgrade_k * u_w[r] + subgrade_c * v_w[r]
-                    for a in range(4):
-                        f_acc[sleeper_rows[j, a]] += sleeper_w[j, a] * f
-
-        # ---- maxima at every step, records at the output rate
-        zc = q[0] - carbody0
-        max_zc = max(max_zc, abs(zc))
-        max_ac = max(max_ac, abs(qdd[0]))
+        _finish_window(s, win, rows, wts, p, rhs)
+        diverged = _finish_vehicle(s, train, q0, p, q1)
+        for i in range(w_count):
+            contacts.force[i] = p[i]
+        if diverged >= 0:
+            rec.summary[0] = t1
+            rec.summary[1] = train.q[diverged] - train.q_start[diverged]
+            return DIVERGED
+        if tube.present:
+            _subgrade_forces(win, tube, sleeper_rows, sleeper_w, sleeper_on, moved, f_acc)
+            moved = False
+        # maxima at every step, records at the output rate
+        record = step % s.stride == 0
+        slot = step // s.stride
+        for c in range(n_cars):
+            zc = train.q[train.carbody_dofs[c]] - train.carbody0[c]
+            rec.max_zc[c] = max(rec.max_zc[c], abs(zc))
+            rec.max_ac[c] = max(rec.max_ac[c], abs(train.qdd[train.carbody_dofs[c]]))
+            if record:
+                rec.zc[slot, c] = zc
+                rec.ac[slot, c] = train.qdd[train.carbody_dofs[c]]
         for k in range(n_points):
-            y = _cubic_in_time(theta_w, wave_step, wave_points_u[k, ig], wave_points_v[k, ig],
-                               wave_points_u[k, ig + 1], wave_points_v[k, ig + 1])
-            if has_tube:
+            y = _cubic_in_time(theta_w, s.wave_step, tube.wave_pu[k, ig], tube.wave_pv[k, ig],
+                               tube.wave_pu[k, ig + 1], tube.wave_pv[k, ig + 1])
+            if tube.present:
                 y += _cubic_in_time(theta_t, tau, train_points[k, 0], train_points[k, 1],
                                     train_points[k, 2], train_points[k, 3])
-            if abs(y) > max_sft[k]:
-                max_sft[k] = abs(y)
-            if step % stride == 0:
-                rec_sft[step // stride, k] = y
-        count_lift_off(p, p_max, p_min, loss_steps, loss_events, in_contact)
-        if step % stride == 0:
-            slot = step // stride
-            rec_t[slot] = t1
-            rec_zc[slot] = zc
-            rec_ac[slot] = qdd[0]
-            for i in range(4):
-                rec_zw[slot, i] = q[6 + i]
-                rec_p[slot, i] = p[i]
-
-        # ---- move the window one bay when the last wheel has passed one more sleeper
-        x_last = offsets[3] + speed * t1
-        if x_last - margin >= x_window + sleeper_spacing:
-            x_window += sleeper_spacing
+            if abs(y) > rec.max_sft[k]:
+                rec.max_sft[k] = abs(y)
+            if record:
+                rec.sft[slot, k] = y
+        count_lift_off(p, rec.p_max, rec.p_min, rec.loss_steps, rec.loss_events, in_contact)
+        if record:
+            rec.t[slot] = t1
+            for i in range(w_count):
+                rec.zw[slot, i] = train.q[train.wheel_dofs[i]]
+                rec.p[slot, i] = p[i]
+        if _move_window(s, win, t1, swap):
             moved = True
-            for arr in (u_w, v_w, a_w):
-                for k in range(nw):
-                    src = shift_source[k]
-                    swap[k] = arr[src] if src >= 0 else 0.0
-                for k in range(nw):
-                    arr[k] = swap[k]
         if step % 1024 == 0:
-            if not (np.isfinite(q[0]) and np.isfinite(u_w[0]) and np.isfinite(p[0])):
-                summary[1] = t1
+            if not (np.isfinite(train.q[0]) and np.isfinite(win.u[0]) and np.isfinite(p[0])):
+                rec.summary[0] = t1
                 return NON_FINITE
-    summary[3] = max_zc
-    summary[4] = max_ac
-    summary[5] = worst
+    rec.summary[2] = worst
     return OK
 
 
-def _reach(inverse: np.ndarray, tolerance: float = 1e-17) -> int:
-    """Half-width beyond which every row of A^-1 is below ``tolerance`` of its diagonal: the
-    response to a unit wheel load dies out within a few bays of the wheel (round-off level)."""
-    n = inverse.shape[0]
-    offset = np.abs(np.arange(n)[:, None] - np.arange(n)[None, :])
-    big = np.abs(inverse) > tolerance * np.abs(np.diag(inverse))[:, None]
-    return int(offset[big].max())
+def _spans(matrix: np.ndarray) -> np.ndarray:
+    """Each row's [first, last + 1) nonzero column: independent cars' matrices are block diagonal,
+    so a row's products skip the other cars' exact zeros (the same sums, cost linear in the cars)."""
+    spans = np.zeros((matrix.shape[0], 2), dtype=np.int64)
+    for k, row in enumerate(matrix):
+        nonzero = np.flatnonzero(row)
+        if nonzero.size:
+            spans[k] = nonzero[0], nonzero[-1] + 1
+    return spans
+
+
+def _reach(factor: BandedCholesky, rows, tolerance: float = 1e-17) -> int:
+    """Half-width beyond which the inverse effective matrix's columns at ``rows`` fall below
+    ``tolerance`` of their diagonal: the response to a unit wheel load dies out within a few bays
+    of the wheel (round-off level), so the inverse is kept as a band."""
+    n = factor.factor.shape[1]
+    unit = np.zeros((n, len(rows)))
+    unit[rows, np.arange(len(rows))] = 1.0
+    columns = factor.solve_lapack(unit)
+    reach = 0
+    for c, r in enumerate(rows):
+        big = np.nonzero(np.abs(columns[:, c]) > tolerance * abs(columns[r, c]))[0]
+        reach = max(reach, int(np.max(np.abs(big - r))))
+    return reach
+
+
+def _band_of_inverse(factor: BandedCholesky, reach: int, chunk: int = 512) -> np.ndarray:
+    """The inverse effective matrix's band, band[i, j - i + reach] = A^-1[i, j], by solves in chunks."""
+    n = factor.factor.shape[1]
+    band = np.zeros((n, 2 * reach + 1))
+    for start in range(0, n, chunk):
+        cols = np.arange(start, min(n, start + chunk))
+        unit = np.zeros((n, cols.size))
+        unit[cols, np.arange(cols.size)] = 1.0
+        inverse = factor.solve_lapack(unit)                 # columns j of A^-1 = rows j (symmetric)
+        for c, j in enumerate(cols):
+            lo, hi = max(0, j - reach), min(n, j + reach + 1)
+            band[j, lo - j + reach:hi - j + reach] = inverse[lo:hi, c]
+    return band
+
+
+def _wheel_pairs(offsets, reach: int, bay_dofs: int, sleeper: float) -> np.ndarray:
+    """Wheel pairs (i, j) close enough for the rail to couple them within the inverse's reach."""
+    distance = (reach / bay_dofs + 2.0) * sleeper
+    i, j = np.nonzero(np.abs(offsets[:, None] - offsets[None, :]) <= distance)
+    return np.stack([i, j], axis=1).astype(np.int64)
 
 
 def passage(model: Model, exc: Excitation, log=None) -> FastRun:
@@ -405,37 +477,36 @@ def passage(model: Model, exc: Excitation, log=None) -> FastRun:
     dt = fast.time_step
     speed = model.run.speed
     t = model.tunnel
-    vm = vehicle.vehicle_matrices(model.vehicle, model.sea.gravity)
+    vm = vehicle.train_matrices(model.vehicle, model.train, model.sea.gravity)
     g_hertz = model.contact.hertz_constant
     offsets = vm.wheel_offsets - vm.wheel_offsets[0]
-    span = model.vehicle.wheelbase_span
+    w_count = offsets.size
+    span = model.train.span(model.vehicle)
     duration = (t.length + span) / speed
     n_steps = int(np.ceil(duration / dt - 1e-9))
     stride = output_stride(dt, model.output.rate)
     points = np.asarray(model.run.points, dtype=float)
 
-    # the track window, relative to its base
+    # the track window under the whole train, relative to its base
     n_bays = bays_needed(span, fast.track_margin, model.track.sleeper_spacing)
     win = track_window(model.track, fast.rail_element_length, n_bays)
     nm = Newmark(dt)
-    w_eff = nm.effective(win.stiffness, win.damping, win.mass)
-    w_chol = BandedCholesky(w_eff)
-    # LAPACK for the one-off solves here: loading more compiled functions costs more than they save
-    w_inv = np.ascontiguousarray(w_chol.solve_lapack(np.eye(win.n)))
-    reach = _reach(w_inv)
+    w_chol = BandedCholesky(nm.effective(win.stiffness, win.damping, win.mass))
+    middle = win.rail_rows[win.rail_rows.shape[0] // 2]
+    reach = _reach(w_chol, middle[middle >= 0])
+    band = _band_of_inverse(w_chol, reach)
     s = model.track.sleeper_spacing
-    x_window0 = np.floor((offsets[3] - fast.track_margin) / s + 1e-9) * s
+    x_window0 = np.floor((offsets[-1] - fast.track_margin) / s + 1e-9) * s
 
     # static state at entry: wheel loads on the window, its subgrade forces on the tube
-    p_static = vm.static_wheel_load
-    unit = np.zeros((win.n, 4))
-    for i in range(4):
+    loads = vm.static_wheel_loads
+    unit = np.zeros((win.n, w_count))
+    for i in range(w_count):
         dofs, w = win.mesh.rail_interpolation(np.array([offsets[i] - x_window0]))
         r = win.rail_rows.ravel()[dofs[0]]
         keep = r >= 0
         unit[r[keep], i] = w[0][keep]
-    u_w = -BandedCholesky(win.stiffness).solve_lapack(unit) @ np.full(4, p_static)
-    v_w, a_w = np.zeros(win.n), np.zeros(win.n)
+    u_w = -BandedCholesky(win.stiffness).solve_lapack(unit) @ loads
 
     has_tube = t.present
     if has_tube:
@@ -459,8 +530,8 @@ def passage(model: Model, exc: Excitation, log=None) -> FastRun:
         wave_pu, wave_pv = waves.displacement(system.operator(points), model.run.pre_run + grid)
         t_parts = (_csr(system.stiffness), _csr(system.mass), _csr(c_total))
         t_row, t_element, t_elements = system.row, system.mesh.element_length, system.mesh.n_elements
-        base0 = np.zeros(4)
-        for i in range(4):
+        base0 = np.zeros(w_count)
+        for i in range(w_count):
             if 0.0 <= offsets[i] <= t.length:
                 rows_i, w_i = system.interpolation(offsets[i])
                 base0[i] = w_i[0] @ (wave_u[rows_i[0], 1] + u_t[rows_i[0]])
@@ -477,64 +548,64 @@ def passage(model: Model, exc: Excitation, log=None) -> FastRun:
         point_rows, point_w = np.zeros((points.size, 4), dtype=np.int64), np.zeros((points.size, 4))
         wave_pu = wave_pv = np.zeros((points.size, int(np.ceil(duration)) + 4))
         wave_t0 = -1.0
-        base0 = np.zeros(4)
+        base0 = np.zeros(w_count)
         t_newmark = Newmark(dt).coefficients()
         substeps = 1
     wave_step = fast.wave_grid_step if has_tube else 1.0
 
     rail0 = unit.T @ u_w + base0                  # rail under each wheel at entry
     q = vehicle.entry_state(vm, rail0, exc.profile(offsets), g_hertz)
-    qd, qdd = np.zeros(vehicle.N_DOF), np.zeros(vehicle.N_DOF)
     av_inv = np.linalg.inv(nm.effective(vm.stiffness, vm.damping, vm.mass))
-    hq = np.ascontiguousarray(av_inv[:, vehicle.WHEEL_DOFS])
-    force = np.full(4, p_static)
+    compliance = np.ascontiguousarray(av_inv[:, vm.wheel_dofs])
+    force = loads.astype(float).copy()
 
     n_out = n_steps // stride + 1
-    rec_t, rec_zc, rec_ac = np.zeros(n_out), np.zeros(n_out), np.zeros(n_out)
-    rec_sft, rec_zw, rec_p = np.zeros((n_out, points.size)), np.zeros((n_out, 4)), np.zeros((n_out, 4))
-    rec_zw[0], rec_p[0] = q[vehicle.WHEEL_DOFS], force
+    n_cars = vm.cars
+    rec = Records(np.zeros(n_out), np.zeros((n_out, n_cars)), np.zeros((n_out, n_cars)), np.zeros((n_out, points.size)),
+                  np.zeros((n_out, w_count)), np.zeros((n_out, w_count)), np.zeros(points.size), force.copy(),
+                  force.copy(), np.zeros(w_count, dtype=np.int64), np.zeros(w_count, dtype=np.int64),
+                  np.zeros(n_cars), np.zeros(n_cars), np.zeros(3))
+    rec.zw[0], rec.p[0] = q[vm.wheel_dofs], force
     if has_tube:
-        rec_sft[0] = wave_pu[:, 1] + np.einsum("ij,ij->i", point_w, u_t[point_rows])
-    max_sft = np.abs(rec_sft[0]).copy()
-    p_max, p_min = force.copy(), force.copy()
-    loss_steps, loss_events = np.zeros(4, dtype=np.int64), np.zeros(4, dtype=np.int64)
-    summary = np.zeros(6)
-    summary[0] = q[vehicle.CARBODY_BOUNCE]
-    wm, wc = _csr(win.mass), _csr(win.damping)
-    status = _kernel(
-        n_steps, dt, nm.coefficients(), stride, speed, offsets.astype(float),
-        w_chol.factor, w_inv, reach, *wm, *wc, win.rail_rows.astype(np.int64), win.ballast_rows.astype(np.int64),
-        win.shift_source.astype(np.int64), float(win.mesh.element_length), float(s), float(fast.track_margin),
-        float(x_window0), float(model.track.subgrade_stiffness), float(model.track.subgrade_damping),
-        u_w, v_w, a_w,
-        has_tube, t_chol.factor, *t_parts[0], *t_parts[1], *t_parts[2], t_newmark, substeps,
-        float(t_element), int(t_elements), t_row.astype(np.int64), u_t.astype(float), np.zeros_like(u_t),
-        np.zeros_like(u_t), f_static.astype(float),
-        np.ascontiguousarray(wave_u), np.ascontiguousarray(wave_v), float(wave_t0), float(wave_step),
-        point_rows.astype(np.int64), np.ascontiguousarray(point_w), np.ascontiguousarray(wave_pu),
-        np.ascontiguousarray(wave_pv),
-        av_inv, hq, np.diag(vm.mass).copy(), np.ascontiguousarray(vm.damping), vm.gravity_load.copy(),
-        q, qd, qdd, force, float(g_hertz), float(num.contact_tolerance), int(num.contact_max_iterations),
-        float(num.divergence_limit),
-        exc.profile.values, float(exc.profile.spacing), float(exc.profile.fade_in_length),
-        rec_t, rec_zc, rec_ac, rec_sft, rec_zw, rec_p, max_sft, p_max, p_min, loss_steps, loss_events, summary,
-    )
+        rec.sft[0] = wave_pu[:, 1] + np.einsum("ij,ij->i", point_w, u_t[point_rows])
+    rec.max_sft[:] = np.abs(rec.sft[0])
+    steps = Steps(n_steps, dt, nm.coefficients(), stride, speed, offsets.astype(float), float(wave_t0),
+                  float(wave_step), substeps, t_newmark)
+    window = Window(w_chol.factor, band, reach, _csr(win.mass), _csr(win.damping), win.rail_rows.astype(np.int64),
+                    win.ballast_rows.astype(np.int64), win.shift_source.astype(np.int64), float(win.mesh.element_length),
+                    float(s), float(fast.track_margin), float(model.track.subgrade_stiffness),
+                    float(model.track.subgrade_damping), u_w, np.zeros(win.n), np.zeros(win.n), np.array([x_window0]))
+    tube = Tube(has_tube, t_chol.factor, t_parts[0], t_parts[1], t_parts[2], float(t_element), int(t_elements),
+                t_row.astype(np.int64), u_t.astype(float), np.zeros_like(u_t), np.zeros_like(u_t),
+                f_static.astype(float), np.ascontiguousarray(wave_u), np.ascontiguousarray(wave_v),
+                point_rows.astype(np.int64), np.ascontiguousarray(point_w), np.ascontiguousarray(wave_pu),
+                np.ascontiguousarray(wave_pv))
+    train = Train(vm.wheel_dofs.astype(np.int64), vm.carbody_dofs.astype(np.int64), vm.bounce_dofs.astype(np.int64),
+                  av_inv, compliance, np.diag(vm.mass).copy(), np.ascontiguousarray(vm.damping), vm.gravity_load.copy(),
+                  q, np.zeros(q.size), np.zeros(q.size), q.copy(), q[vm.carbody_dofs].copy(),
+                  float(num.divergence_limit), _spans(av_inv), _spans(vm.damping), _spans(compliance))
+    block = contact.newton_block(w_count, n_cars)
+    contacts = Contacts(float(g_hertz), float(num.contact_tolerance), int(num.contact_max_iterations), block,
+                        _wheel_pairs(offsets, reach, win.bay_dofs, s), exc.profile.values,
+                        float(exc.profile.spacing), float(exc.profile.fade_in_length), force)
+    status = _kernel(steps, window, tube, train, contacts, rec)
+    summary = rec.summary
     if status == CONTACT_FAILED:
         raise ContactConvergenceError(
             f"contact iteration did not reach {num.contact_tolerance:g} m in {num.contact_max_iterations} "
-            f"iterations at t = {summary[1]:.5f} s (last change {summary[2]:.3g} m)")
+            f"iterations at t = {summary[0]:.5f} s (last change {summary[1]:.3g} m)")
     if status == DIVERGED:
-        raise NumericalError(f"the run diverged: a vehicle displacement of {summary[2]:.3g} m (from its static place) at t = {summary[1]:.4f} s "
-                             f"exceeds numerics.divergence_limit = {num.divergence_limit:g} m")
+        raise NumericalError(f"the run diverged: a vehicle displacement of {summary[1]:.3g} m (from its static place) "
+                             f"at t = {summary[0]:.4f} s exceeds numerics.divergence_limit = {num.divergence_limit:g} m")
     if status == NON_FINITE:
-        raise NumericalError(f"response became non-finite by t = {summary[1]:.4f} s")
+        raise NumericalError(f"response became non-finite by t = {summary[0]:.4f} s")
     res = Passage(
-        time=rec_t, carbody_displacement=rec_zc, carbody_acceleration=rec_ac, sft_displacement=rec_sft,
-        wheelset_displacement=rec_zw, wheel_rail_force=rec_p, max_carbody_displacement=float(summary[3]),
-        max_carbody_acceleration=float(summary[4]), max_sft_displacement=max_sft,
-        max_wheel_rail_force=p_max, min_wheel_rail_force=p_min,
-        contact_loss_duration=loss_steps * dt, contact_loss_events=loss_events,
-        contact_iterations_max=int(summary[5]), static_wheel_load=p_static, steps=n_steps,
+        time=rec.t, carbody_displacement=rec.zc, carbody_acceleration=rec.ac, sft_displacement=rec.sft,
+        wheelset_displacement=rec.zw, wheel_rail_force=rec.p, max_carbody_displacement=rec.max_zc,
+        max_carbody_acceleration=rec.max_ac, max_sft_displacement=rec.max_sft,
+        max_wheel_rail_force=rec.p_max, min_wheel_rail_force=rec.p_min,
+        contact_loss_duration=rec.loss_steps * dt, contact_loss_events=rec.loss_events,
+        contact_iterations_max=int(summary[2]), static_wheel_load=loads, steps=n_steps,
     )
     return FastRun(res, waves, system, win, clock.perf_counter() - started)
 
@@ -584,7 +655,8 @@ def run(model: Model, exc: Excitation, log=None) -> Solution:
 # (numba's documentation, "Cache invalidation"). So this module's caches are dropped whenever
 # any part's source changes.
 PARTS = (banded, beam, contact, irregularity, newmark)
-_CACHED = (_csr_axpy, _tube_weights, _cubic_in_time, _kernel)
+_CACHED = (_csr_axpy, _tube_weights, _cubic_in_time, _inverse, _tube_step, _wheel_weights, _free_window,
+           _free_vehicle, _contact_problem, _finish_window, _finish_vehicle, _subgrade_forces, _move_window, _kernel)
 STAMP = "fast-parts.sha256"
 
 

@@ -11,7 +11,6 @@ from . import factors as registry
 from .excitation import excitation
 from .randomness import streams
 from .params import KMH, Model
-from .structure import build
 
 
 def simulate(model: Model, log=None) -> io.Dataset:
@@ -25,33 +24,46 @@ def simulate(model: Model, log=None) -> io.Dataset:
     coords = {"x": v(("x",), points, "m", "observation point along the tunnel from its entrance")}
     if model.run.train:
         coords["time"] = v(("time",), res.time, "s", "time since the first wheelset entered the tunnel")
-        coords["wheelset"] = v(("wheelset",), np.arange(1, 5), "1", "wheelset number, 1 leading")
+        coords["car"] = v(("car",), np.arange(1, res.cars + 1), "1", "car number in the train, 1 leading")
+        coords["wheelset"] = v(("wheelset",), np.arange(1, 5), "1", "wheelset number in its car, 1 leading")
+        coords["car_position"] = v(("car",), model.train.car_spacing * np.arange(res.cars), "m",
+                                   "distance of the car's centre behind the leading car's")
+        per_wheel = lambda a: np.asarray(a).reshape(a.shape[:-1] + (res.cars, 4))  # noqa: E731
+        wheels, series = ("car", "wheelset"), ("time", "car", "wheelset")
         data = {
-            "carbody_displacement": v(("time",), res.carbody_displacement, "m",
+            "carbody_displacement": v(("time", "car"), res.carbody_displacement, "m",
                                       "carbody vertical displacement from its position at entry (upward)"),
-            "carbody_acceleration": v(("time",), res.carbody_acceleration, "m s-2", "carbody vertical acceleration"),
+            "carbody_acceleration": v(("time", "car"), res.carbody_acceleration, "m s-2",
+                                      "carbody vertical acceleration"),
             "sft_displacement": v(("time", "x"), res.sft_displacement, "m", "tunnel vertical displacement (upward)"),
-            "wheelset_displacement": v(("time", "wheelset"), res.wheelset_displacement, "m",
+            "wheelset_displacement": v(series, per_wheel(res.wheelset_displacement), "m",
                                        "wheelset vertical displacement (upward, static deflection included)"),
-            "wheel_rail_force": v(("time", "wheelset"), res.wheel_rail_force, "N",
+            "wheel_rail_force": v(series, per_wheel(res.wheel_rail_force), "N",
                                   "wheel-rail contact force at one wheel, compression positive"),
-            "max_carbody_displacement": v((), res.max_carbody_displacement, "m",
-                                          "maximum absolute carbody displacement during the passage"),
-            "max_carbody_acceleration": v((), res.max_carbody_acceleration, "m s-2",
-                                          "maximum absolute carbody acceleration during the passage"),
+            "car_max_carbody_displacement": v(("car",), res.max_carbody_displacement, "m",
+                                              "maximum absolute carbody displacement of each car during the passage"),
+            "car_max_carbody_acceleration": v(("car",), res.max_carbody_acceleration, "m s-2",
+                                              "maximum absolute carbody acceleration of each car during the passage"),
+            "max_carbody_displacement": v((), float(np.max(res.max_carbody_displacement)), "m",
+                                          "maximum absolute carbody displacement during the passage (all cars)"),
+            "max_carbody_acceleration": v((), float(np.max(res.max_carbody_acceleration)), "m s-2",
+                                          "maximum absolute carbody acceleration during the passage (all cars)"),
             "max_sft_displacement": v(("x",), res.max_sft_displacement, "m",
                                       "maximum absolute tunnel displacement during the passage"),
-            "max_wheel_rail_force": v(("wheelset",), res.max_wheel_rail_force, "N", "maximum wheel-rail force"),
-            "min_wheel_rail_force": v(("wheelset",), res.min_wheel_rail_force, "N", "minimum wheel-rail force"),
-            "static_wheel_load": v((), res.static_wheel_load, "N", "static load of one wheel"),
-            "contact_loss_duration": v(("wheelset",), res.contact_loss_duration, "s",
+            "max_wheel_rail_force": v(wheels, per_wheel(res.max_wheel_rail_force), "N", "maximum wheel-rail force"),
+            "min_wheel_rail_force": v(wheels, per_wheel(res.min_wheel_rail_force), "N", "minimum wheel-rail force"),
+            "static_wheel_loads": v(wheels, per_wheel(res.static_wheel_load), "N",
+                                    "static load of each wheel (the train on a level rigid track)"),
+            "static_wheel_load": v((), float(res.static_wheel_load[0]), "N", "static load of the leading wheel"),
+            "contact_loss_duration": v(wheels, per_wheel(res.contact_loss_duration), "s",
                                        "total time the wheel was out of contact"),
-            "contact_loss_events": v(("wheelset",), res.contact_loss_events, "1", "number of wheel lift-offs"),
+            "contact_loss_events": v(wheels, per_wheel(res.contact_loss_events), "1", "number of wheel lift-offs"),
             "passage_duration": v((), float(res.time[-1] - res.time[0]), "s",
                                   "duration of the passage record (first wheelset in to last out)"),
         }
         data.update(_indices(model, res))
-        extra = {"passage_steps": res.steps, "contact_iterations_max": res.contact_iterations_max}
+        extra = {"passage_steps": res.steps, "contact_iterations_max": res.contact_iterations_max,
+                 "train_cars": res.cars}
     else:
         coords["time"] = v(("time",), res.time, "s", "time since the end of the pre-run")
         data = {
@@ -82,26 +94,36 @@ def simulate(model: Model, log=None) -> io.Dataset:
 
 
 def _indices(model: Model, res) -> dict:
-    """Ride comfort (comfort.py) and running safety (safety.py) of one passage."""
+    """Ride comfort (comfort.py) and running safety (safety.py) of one passage: per car and the
+    train's worst (the scalars, as for the paper's single vehicle)."""
     v = io.variable
     rate = model.output.rate
-    p0 = res.static_wheel_load
-    reduction = safety.wheel_load_reduction(res.min_wheel_rail_force, p0)
-    dynamic = safety.dynamic_load_ratio(res.max_wheel_rail_force, p0)
+    shape = (res.cars, 4)
+    p0 = res.static_wheel_load.reshape(shape)
+    reduction = safety.wheel_load_reduction(res.min_wheel_rail_force.reshape(shape), p0)
+    dynamic = safety.dynamic_load_ratio(res.max_wheel_rail_force.reshape(shape), p0)
     acc = res.carbody_acceleration
     segment = model.indices.sperling_segment
+    sperling = np.array([comfort.sperling_index(acc[:, c], rate, segment) for c in range(res.cars)])
+    rms = np.array([comfort.weighted_rms(acc[:, c], rate) for c in range(res.cars)])
+    wheels = ("car", "wheelset")
+    sperling_long = f"Sperling ride index Wz of the carbody (vertical), worst {segment:g} s segment"
+    rms_long = "ISO 2631-1 Wk-weighted RMS carbody acceleration over the passage"
     return {
-        "sperling_index": v((), comfort.sperling_index(acc, rate, segment), "1",
-                            f"Sperling ride index Wz of the carbody (vertical), worst {segment:g} s segment"),
-        "weighted_rms_acceleration": v((), comfort.weighted_rms(acc, rate), "m s-2",
-                                       "ISO 2631-1 Wk-weighted RMS carbody acceleration over the passage"),
-        "wheel_load_reduction": v(("wheelset",), reduction, "1",
-                                  "wheel-load reduction ratio (P_static - P_min) / P_static"),
-        "dynamic_load_ratio": v(("wheelset",), dynamic, "1", "dynamic load ratio P_max / P_static"),
+        "car_sperling_index": v(("car",), sperling, "1", sperling_long + ", each car"),
+        "car_weighted_rms_acceleration": v(("car",), rms, "m s-2", rms_long + ", each car"),
+        "sperling_index": v((), float(np.max(sperling)), "1", sperling_long + ", worst car"),
+        "weighted_rms_acceleration": v((), float(np.max(rms)), "m s-2", rms_long + ", worst car"),
+        "wheel_load_reduction": v(wheels, reduction, "1", "wheel-load reduction ratio (P_static - P_min) / P_static"),
+        "dynamic_load_ratio": v(wheels, dynamic, "1", "dynamic load ratio P_max / P_static"),
+        "car_max_wheel_load_reduction": v(("car",), np.max(reduction, axis=1), "1",
+                                          "largest wheel-load reduction ratio of each car's four wheelsets"),
+        "car_max_dynamic_load_ratio": v(("car",), np.max(dynamic, axis=1), "1",
+                                        "largest dynamic load ratio of each car's four wheelsets"),
         "max_wheel_load_reduction": v((), float(np.max(reduction)), "1",
-                                      "largest wheel-load reduction ratio of the four wheelsets"),
+                                      "largest wheel-load reduction ratio of the train's wheelsets"),
         "max_dynamic_load_ratio": v((), float(np.max(dynamic)), "1",
-                                    "largest dynamic load ratio of the four wheelsets"),
+                                    "largest dynamic load ratio of the train's wheelsets"),
     }
 
 

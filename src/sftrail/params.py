@@ -21,6 +21,8 @@ SPECTRUM_FORMS = ("dnv", "printed-hz", "printed-rad")   # waves.sea_spectrum
 DEPTH_REFERENCES = ("axis", "crown")                     # what tunnel.depth is measured to
 SUSPENSION_PER = ("side", "wheelset")                    # what Table 1's suspension values are per
 DETERMINISTIC_IRREGULARITIES = ("harmonic", "defect")
+COUPLINGS = ("independent", "coupled")                   # of neighbouring carbodies in a train
+MAX_CARS = 64
 
 
 @dataclass(frozen=True)
@@ -104,6 +106,22 @@ class Vehicle:
     def wheelbase_span(self) -> float:
         """Distance from first to last wheelset, m."""
         return 2.0 * (self.bogie_semi_distance + self.wheelset_semi_distance)
+
+
+@dataclass(frozen=True)
+class Train:
+    """Cars of the vehicle above, one behind the other (the first car leads)."""
+
+    cars: int
+    car_spacing: float                 # m, centre to centre of neighbouring carbodies
+    carbody_masses: tuple[float, ...]  # kg per car, whole vehicle, from the head
+    coupling: str                      # 'independent' or 'coupled' (vertical coupler at the car ends)
+    coupler_stiffness: float           # N m-1, whole coupler
+    coupler_damping: float             # N s m-1, whole coupler
+
+    def span(self, vehicle: "Vehicle") -> float:
+        """First to last wheelset of the train, m."""
+        return (self.cars - 1) * self.car_spacing + vehicle.wheelbase_span
 
 
 @dataclass(frozen=True)
@@ -235,6 +253,7 @@ class Model:
     hydro: Hydrodynamics
     tunnel: Tunnel
     vehicle: Vehicle
+    train: Train
     track: Track
     contact: Contact
     irregularity: Irregularity
@@ -247,7 +266,7 @@ class Model:
     def as_attributes(self) -> dict:
         """Flat ``group.name`` -> value map of every parameter (SI), for NetCDF attributes."""
         out = {}
-        for group in ("sea", "hydro", "tunnel", "vehicle", "track", "contact", "irregularity",
+        for group in ("sea", "hydro", "tunnel", "vehicle", "train", "track", "contact", "irregularity",
                       "run", "numerics", "output", "indices"):
             _flatten(asdict(getattr(self, group)), group, out)
         return out
@@ -262,7 +281,7 @@ class Model:
     @classmethod
     def from_config(cls, cfg: dict) -> "Model":
         return cls(
-            sea=_sea(cfg), hydro=_hydro(cfg), tunnel=_tunnel(cfg), vehicle=_vehicle(cfg),
+            sea=_sea(cfg), hydro=_hydro(cfg), tunnel=_tunnel(cfg), vehicle=_vehicle(cfg), train=_train(cfg),
             track=_track(cfg), contact=_contact(cfg), irregularity=_irregularity(cfg),
             run=_run(cfg), numerics=_numerics(cfg), output=_output(cfg), indices=_indices(cfg),
             config=cfg,
@@ -363,6 +382,28 @@ def _vehicle(cfg):
     values = {k: number(cfg, f"vehicle.{k}", minimum=0.0 if k.endswith("damping") else None,
                         positive=not k.endswith("damping")) for k in keys}
     return Vehicle(**values, suspension_per=choice(cfg, "vehicle.suspension_per", SUSPENSION_PER))
+
+
+def _train(cfg):
+    vehicle = _vehicle(cfg)
+    cars = number(cfg, "train.cars", minimum=1, maximum=MAX_CARS, integer=True)
+    spacing = number(cfg, "train.car_spacing", positive=True)
+    if spacing <= vehicle.wheelbase_span:
+        raise ConfigError("train.car_spacing", spacing, f"must exceed the wheelbase span {vehicle.wheelbase_span:g} m "
+                          "(centre to centre of neighbouring cars)")
+    masses = lookup(cfg, "train.carbody_masses")
+    if masses is None or masses == []:
+        masses = [vehicle.carbody_mass] * cars
+    if (not isinstance(masses, (list, tuple)) or len(masses) != cars
+            or any(isinstance(m, bool) or not isinstance(m, (int, float)) or not math.isfinite(m) or m <= 0
+                   for m in masses)):
+        raise ConfigError("train.carbody_masses", masses, f"must be empty or {cars} positive masses in kg, one per car")
+    return Train(
+        cars=cars, car_spacing=spacing, carbody_masses=tuple(float(m) for m in masses),
+        coupling=choice(cfg, "train.coupling", COUPLINGS),
+        coupler_stiffness=number(cfg, "train.coupler_stiffness", minimum=0.0),
+        coupler_damping=number(cfg, "train.coupler_damping", minimum=0.0),
+    )
 
 
 def _track(cfg):

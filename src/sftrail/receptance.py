@@ -200,7 +200,7 @@ def time_domain_forces(model: Model, wavelength: float, amplitude: float) -> np.
     forces = []
     for case in (harmonic_case(model, wavelength, amplitude), model.with_settings("irregularity.spectrum=none")):
         ds = outputs.simulate(case)
-        forces.append(ds.variables["wheel_rail_force"].data.astype(float))
+        forces.append(ds.variables["wheel_rail_force"].data[:, 0].astype(float))   # the leading car
         time = ds.variables["time"].data
     speed = model.run.speed
     keep = (time * speed >= STEADY_FROM) & (time * speed <= model.tunnel.length)

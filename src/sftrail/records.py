@@ -11,24 +11,29 @@ import numpy as np
 
 @dataclass
 class Passage:
-    """Recorded results of a vehicle passage (output rate) and the step-rate maxima."""
+    """Recorded results of a train's passage (output rate) and the step-rate maxima; C cars, W = 4 C
+    wheels from the head."""
 
-    time: np.ndarray
-    carbody_displacement: np.ndarray
-    carbody_acceleration: np.ndarray
-    sft_displacement: np.ndarray
-    wheelset_displacement: np.ndarray
-    wheel_rail_force: np.ndarray
-    max_carbody_displacement: float
-    max_carbody_acceleration: float
-    max_sft_displacement: np.ndarray
-    max_wheel_rail_force: np.ndarray
-    min_wheel_rail_force: np.ndarray
-    contact_loss_duration: np.ndarray
-    contact_loss_events: np.ndarray
+    time: np.ndarray                      # (n,) s
+    carbody_displacement: np.ndarray      # (n, C) m
+    carbody_acceleration: np.ndarray      # (n, C) m s-2
+    sft_displacement: np.ndarray          # (n, points) m
+    wheelset_displacement: np.ndarray     # (n, W) m
+    wheel_rail_force: np.ndarray          # (n, W) N
+    max_carbody_displacement: np.ndarray  # (C,) m
+    max_carbody_acceleration: np.ndarray  # (C,) m s-2
+    max_sft_displacement: np.ndarray      # (points,) m
+    max_wheel_rail_force: np.ndarray      # (W,) N
+    min_wheel_rail_force: np.ndarray      # (W,) N
+    contact_loss_duration: np.ndarray     # (W,) s
+    contact_loss_events: np.ndarray       # (W,)
     contact_iterations_max: int
-    static_wheel_load: float
+    static_wheel_load: np.ndarray         # (W,) N
     steps: int
+
+    @property
+    def cars(self) -> int:
+        return self.carbody_displacement.shape[1]
 
 
 @dataclass

@@ -12,8 +12,8 @@ A run has two phases.
 2. Passage: the vehicle enters in static equilibrium with its first wheelset at the tunnel
    entrance (x = 0) and runs until its last wheelset leaves (x = L). Each Newmark step solves
    the structure once for everything but the contact forces, reuses the responses to unit
-   loads at the rail DOFs under the wheels, then solves the four Hertz contact equations,
-   condensed onto the contact points, by Newton until the displacement change between
+   loads at the rail DOFs under the wheels, then solves the Hertz contact equations of the
+   train's wheels (four per car), condensed onto the contact points, by Newton until the displacement change between
    iterations is below the tolerance of Eq. 20.
 """
 
@@ -174,15 +174,16 @@ def pre_run(model: Model, structure: Structure, exc: Excitation, log=None) -> Pr
 
 
 def passage(model: Model, structure: Structure, exc: Excitation, pre: PreRun, log=None) -> Passage:
-    """The vehicle's passage from entry to exit with Hertz contact (Eqs. 17, 19, 20)."""
+    """The train's passage from entry to exit with Hertz contact (Eqs. 17, 19, 20)."""
     num = model.numerics
     ref = num.reference
     dt = ref.time_step
     speed = model.run.speed
-    vm = vehicle.vehicle_matrices(model.vehicle, model.sea.gravity)
+    vm = vehicle.train_matrices(model.vehicle, model.train, model.sea.gravity)
     g_hertz = model.contact.hertz_constant
     offsets = vm.wheel_offsets - vm.wheel_offsets[0]       # first wheelset at x = 0
-    duration = (model.tunnel.length + model.vehicle.wheelbase_span) / speed
+    w_count, cars = offsets.size, vm.carbody_dofs
+    duration = (model.tunnel.length + model.train.span(model.vehicle)) / speed
     n_steps = int(np.ceil(duration / dt - 1e-9))
     stride = output_stride(dt, model.output.rate)
     t_waves0 = model.run.pre_run
@@ -194,54 +195,55 @@ def passage(model: Model, structure: Structure, exc: Excitation, pre: PreRun, lo
     points = np.asarray(model.run.points)
     tube_op = structure.tube_operator(points)
 
-    # static equilibrium at entry: the wheel loads follow from statics alone
-    p_static = vm.static_wheel_load
+    # static equilibrium at entry: the wheel loads follow from the train's statics on level supports
+    loads = vm.static_wheel_loads
     dofs, w = structure.rail_interpolation(offsets)
     static_solver = BandedCholesky(structure.stiffness)
-    unit = np.zeros((structure.n, 4))
-    for i in range(4):
+    unit = np.zeros((structure.n, w_count))
+    for i in range(w_count):
         np.add.at(unit[:, i], dofs[i], w[i])
-    u = pre.state.u - static_solver.solve(unit) @ np.full(4, p_static)
+    u = pre.state.u - static_solver.solve(unit) @ loads
     v, a = pre.state.v.copy(), pre.state.a.copy()
     rail0 = np.einsum("ij,ij->i", w, u[dofs])
     q = vehicle.entry_state(vm, rail0, exc.profile(offsets), g_hertz)
-    qd, qdd = np.zeros(vehicle.N_DOF), np.zeros(vehicle.N_DOF)
-    carbody0 = q[vehicle.CARBODY_BOUNCE]
+    qd, qdd = np.zeros(q.size), np.zeros(q.size)
+    carbody0 = q[cars].copy()
     q_start = q.copy()
     av_inv = np.linalg.inv(nm.effective(vm.stiffness, vm.damping, vm.mass))
-    hq = np.ascontiguousarray(av_inv[:, vehicle.WHEEL_DOFS])   # wheel forces -> vehicle displacements
-    h = hq[vehicle.WHEEL_DOFS]                                  # wheel compliance, m/N
-    force = np.full(4, p_static)
+    hq = np.ascontiguousarray(av_inv[:, vm.wheel_dofs])   # wheel forces -> vehicle displacements
+    h = hq[vm.wheel_dofs]                                  # wheel compliance, m/N
+    force = loads.copy()
 
     n_out = n_steps // stride + 1
     rec_t = np.zeros(n_out)
-    rec_zc = np.zeros(n_out)
-    rec_ac = np.zeros(n_out)
+    rec_zc = np.zeros((n_out, cars.size))
+    rec_ac = np.zeros((n_out, cars.size))
     rec_sft = np.zeros((n_out, points.size))
-    rec_zw = np.zeros((n_out, 4))
-    rec_p = np.zeros((n_out, 4))
+    rec_zw = np.zeros((n_out, w_count))
+    rec_p = np.zeros((n_out, w_count))
 
     def record(slot, time):
         rec_t[slot] = time
-        rec_zc[slot] = q[vehicle.CARBODY_BOUNCE] - carbody0
-        rec_ac[slot] = qdd[vehicle.CARBODY_BOUNCE]
+        rec_zc[slot] = q[cars] - carbody0
+        rec_ac[slot] = qdd[cars]
         rec_sft[slot] = tube_op @ u
-        rec_zw[slot] = q[vehicle.WHEEL_DOFS]
+        rec_zw[slot] = q[vm.wheel_dofs]
         rec_p[slot] = force
 
     record(0, 0.0)
-    max_zc = 0.0
-    max_ac = 0.0
+    max_zc = np.zeros(cars.size)
+    max_ac = np.zeros(cars.size)
     max_sft = np.abs(tube_op @ u)
     p_max = force.copy()
     p_min = force.copy()
-    loss_steps = np.zeros(4, dtype=np.int64)
-    loss_events = np.zeros(4, dtype=np.int64)
-    in_contact = np.ones(4, dtype=bool)
+    loss_steps = np.zeros(w_count, dtype=np.int64)
+    loss_events = np.zeros(w_count, dtype=np.int64)
+    in_contact = np.ones(w_count, dtype=bool)
     worst_iterations = 0
     tol = num.contact_tolerance
-    columns = InverseColumns(solver, structure.n)
-    work = np.zeros((4, 8))
+    columns = InverseColumns(solver, structure.n, capacity=max(64, 8 * w_count))
+    block = contact.newton_block(w_count, vm.cars)
+    jac, res, dp = np.zeros((block, block)), np.zeros(w_count), np.zeros(w_count)
     started = clock.perf_counter()
 
     wave_step = ref.wave_load_time_step
@@ -264,17 +266,17 @@ def passage(model: Model, structure: Structure, exc: Excitation, pre: PreRun, lo
             slots = columns.rows(dofs)                                   # (wheel, 4)
             y0 = np.einsum("ij,ij->i", w, u0[dofs])
             # rail compliance at the wheels: G[i, j] = sum_ab w[i, a] w[j, b] A^-1[d_ia, d_jb];
-            # only the 4x4x4x4 entries are gathered, not the whole stored responses
+            # only the W x 4 x W x 4 entries are gathered, not the whole stored responses
             at_wheels = columns.store[slots[:, :, None, None], dofs[None, None, :, :]]  # (j, b, i, a)
             g_rail = np.einsum("ia,jb,jbia->ij", w, w, at_wheels)
             hmv, hcv = nm.history(q, qd, qdd)
             q0 = av_inv @ (vm.gravity_load + vm.mass @ hmv + vm.damping @ hcv)
-            gap = y0 + exc.profile(x_w) - q0[vehicle.WHEEL_DOFS]
+            gap = y0 + exc.profile(x_w) - q0[vm.wheel_dofs]
             compliance = g_rail + h
             p = force.copy()
             # Newton on the Hertz contacts, Eq. 20 on the rail under the wheels and the vehicle
             iteration, change = contact.solve_contacts(gap, compliance, g_rail, hq, p, g_hertz, tol,
-                                                       num.contact_max_iterations, work)
+                                                       num.contact_max_iterations, block, jac, res, dp)
             if iteration == contact.NOT_CONVERGED:
                 raise ContactConvergenceError(
                     f"contact iteration did not reach {tol:g} m in {num.contact_max_iterations} "
@@ -289,15 +291,15 @@ def passage(model: Model, structure: Structure, exc: Excitation, pre: PreRun, lo
             qd, qdd = nm.update(q, qd, qdd, q1)
             q = q1
             force = p
-            max_zc = max(max_zc, abs(q[vehicle.CARBODY_BOUNCE] - carbody0))
-            max_ac = max(max_ac, abs(qdd[vehicle.CARBODY_BOUNCE]))
+            np.maximum(max_zc, np.abs(q[cars] - carbody0), out=max_zc)
+            np.maximum(max_ac, np.abs(qdd[cars]), out=max_ac)
             np.maximum(max_sft, np.abs(tube_op @ u), out=max_sft)
             contact.count_lift_off(p, p_max, p_min, loss_steps, loss_events, in_contact)
             if step % stride == 0:
                 record(step // stride, t1)
         if not (np.all(np.isfinite(u)) and np.all(np.isfinite(q))):
             raise NumericalError(f"response became non-finite at t = {times[-1]:.4f} s")
-        bounce = np.abs((q - q_start)[[0, 2, 4, 6, 7, 8, 9]])  # from the static place
+        bounce = np.abs((q - q_start)[vm.bounce_dofs])  # from the static place; pitch is in radians
         if bounce.max() > num.divergence_limit:
             raise NumericalError(f"the run diverged: a vehicle displacement of {bounce.max():.3g} m by "
                                  f"t = {times[-1]:.4f} s exceeds numerics.divergence_limit = {num.divergence_limit:g} m")
@@ -311,7 +313,7 @@ def passage(model: Model, structure: Structure, exc: Excitation, pre: PreRun, lo
         max_carbody_displacement=max_zc, max_carbody_acceleration=max_ac, max_sft_displacement=max_sft,
         max_wheel_rail_force=p_max, min_wheel_rail_force=p_min,
         contact_loss_duration=loss_steps * dt, contact_loss_events=loss_events,
-        contact_iterations_max=worst_iterations, static_wheel_load=p_static, steps=n_steps,
+        contact_iterations_max=worst_iterations, static_wheel_load=loads.copy(), steps=n_steps,
     )
 
 

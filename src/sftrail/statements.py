@@ -59,7 +59,7 @@ FRACTIONS = {
     "fraction_within": lambda x, v: np.mean((x >= v[0]) & (x <= v[1]), axis=-1),
 }
 CLAIMS = ("above", "below", "within", "outside", "around", "contains")
-NOT_POOLED = ("x", "wheelset", "quantile", "seeds_used")   # dimensions a selection must select or reduce
+NOT_POOLED = ("x", "car", "wheelset", "quantile", "seeds_used")   # dimensions a selection must select or reduce
 
 
 @dataclass(frozen=True)

@@ -82,7 +82,7 @@ def _embed(coo: sp.coo_matrix, rows_map: np.ndarray, n: int) -> sp.csr_matrix:
 
 def track_extent(model: Model) -> tuple[float, float]:
     """Track from the last wheelset at entry to the first at exit, plus the margin, m."""
-    span = model.vehicle.wheelbase_span
+    span = model.train.span(model.vehicle)
     margin = model.numerics.reference.track_margin
     return -(span + margin), model.tunnel.length + span + margin
 

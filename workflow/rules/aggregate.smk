@@ -32,3 +32,9 @@ rule wheel_force:
     input:
         [figure_path(name) for name in FIGURES if name.startswith("wheel_force")],
         [f"results/aggregate/{name}.nc" for name in STUDY["sets"] if name.startswith("wheel_force")],
+
+
+rule trains:
+    input:
+        [figure_path(name) for name in FIGURES if name.startswith("trains")],
+        [f"results/aggregate/{name}.nc" for name in STUDY["sets"] if name.startswith("trains")],

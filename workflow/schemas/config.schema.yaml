@@ -4,7 +4,7 @@ description: >
   sftrail itself for every value; the study section is checked here in full.
 type: object
 additionalProperties: false
-required: [constants, sea, hydrodynamics, tunnel, vehicle, track, contact, irregularity, run, numerics, output, indices, study]
+required: [constants, sea, hydrodynamics, tunnel, vehicle, train, track, contact, irregularity, run, numerics, output, indices, study]
 $defs:
   grid:
     type: object
@@ -52,6 +52,7 @@ properties:
   hydrodynamics: {type: object}
   tunnel: {type: object}
   vehicle: {type: object}
+  train: {type: object}
   track: {type: object}
   contact: {type: object}
   irregularity: {type: object}

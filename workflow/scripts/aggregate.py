@@ -25,7 +25,7 @@ def per_run(ds, names):
     """One run as a dataset with a length-one dimension per factor (and the seed)."""
     keep = [name for name, var in ds.data_vars.items() if "time" not in var.dims and "element" not in var.dims]
     out = ds[keep]
-    out = out.drop_vars([c for c in out.coords if c not in ("x", "wheelset")])
+    out = out.drop_vars([c for c in out.coords if c not in ("x", "wheelset", "car")])
     out = out.expand_dims({name: [factors.level_value(name, ds.attrs)] for name in names})
     out.attrs = {}
     return out, ds.attrs
@@ -98,6 +98,16 @@ def seed_statistics(ds, spec):
     return xr.Dataset(out)
 
 
+def _same_cars(parts):
+    """Runs of trains of different lengths on one ``car`` axis, the longest train's, NaN beyond a
+    shorter train (else combining would take ``car`` for a factor and spread every variable over it)."""
+    cars = max((part.sizes.get("car", 0) for part in parts), default=0)
+    if cars == 0:
+        return parts
+    axis = np.arange(1, cars + 1)
+    return [part.reindex(car=axis) if "car" in part.dims else part for part in parts]
+
+
 def combine(datasets, names, statistics_spec, title, extra=(), overrides=None):
     """The runs (open datasets) as one dataset over the factors ``names`` and the seed, with the
     statistics over seeds and the provenance of the inputs."""
@@ -106,7 +116,7 @@ def combine(datasets, names, statistics_spec, title, extra=(), overrides=None):
         part, attrs = per_run(ds, names)
         parts.append(part)
         provenance.append(attrs)
-    combined = xr.combine_by_coords(parts, combine_attrs="drop")
+    combined = xr.combine_by_coords(_same_cars(parts), combine_attrs="drop")
     describe_factors(combined, names)
     combined = combined.merge(seed_statistics(combined, statistics_spec))
     combined.attrs = {

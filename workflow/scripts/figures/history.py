@@ -9,11 +9,14 @@ import tables
 from sftrail import factors
 
 
-def record(ds, variable, point):
-    """Time and values of a run's record; a tunnel record at the point nearest ``point`` (m)."""
+def record(ds, variable, point, car=1):
+    """Time and values of a run's record; a tunnel record at the point nearest ``point`` (m); a
+    vehicle record of car ``car`` (1 leads) and its leading wheelset."""
     da = ds[variable]
     if "x" in da.dims:
         da = da.sel(x=point, method="nearest")
+    if "car" in da.dims:
+        da = da.sel(car=car)
     if "wheelset" in da.dims:
         da = da.sel(wheelset=1)
     return ds.time.values, da.values.astype(float)
@@ -32,7 +35,7 @@ def draw(runs, spec, path, point):
     factor = spec.get("hue") or spec["panels"]
     records = []
     for ds in runs:
-        t, y = record(ds, spec["variable"], point)
+        t, y = record(ds, spec["variable"], point, spec.get("car", 1))
         records.append((factors.level_value(factor, ds.attrs), int(ds.attrs["seed"]), t, y))
     levels = [tables.level(factor, v) for v in spec["levels"]]
     rows = 1 if spec.get("hue") else len(levels)

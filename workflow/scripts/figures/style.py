@@ -31,7 +31,12 @@ LABELS = {
     "seeds": ("Number of seeds", ""),
     "sft_displacement": ("SFT displacement", "m"),
     "wheel_rail_force": ("Wheel-rail force", "N"),
+    "car_max_carbody_displacement": ("Max. carbody displacement", "m"),
+    "car_max_carbody_acceleration": ("Max. carbody acceleration", "m/s$^2$"),
+    "car_max_wheel_load_reduction": ("Wheel-load reduction $\\Delta P/P$", ""),
+    "car_sperling_index": ("Sperling index $W_z$", ""),
     "x": ("Position along the SFT", "m"),
+    "car": ("Car in the train (1 leads)", ""),
 }
 
 
