@@ -129,14 +129,15 @@ def test_the_kernel_cache_is_dropped_when_a_part_changes(monkeypatch, tmp_path):
     assert fast.refresh_cache() is True and len(flushed) == 4
 
 
-def test_the_vehicle_parts_march_a_coupled_train_as_newmark_does():
+@pytest.mark.parametrize("coupling", ["coupled", "independent"])
+def test_the_vehicle_parts_march_a_train_as_newmark_does(coupling):
     """The kernel's vehicle half-steps (free response, then the wheel forces through the compliance)
-    against a dense Newmark march of M q'' + C q' + K q = g + B p(t), for a coupled train of unequal
-    cars (dense inverse, block-tridiagonal damping: the row spans skip nothing that is not zero)."""
+    against a dense Newmark march of M q'' + C q' + K q = g + B p(t): a coupled train of unequal
+    cars (the dense path), and the same cars uncoupled (the per-car blocks)."""
     from conftest import model
     from sftrail import vehicle
 
-    m = model("train.cars=3", "train.coupling=coupled", "train.carbody_masses=[60000, 40000, 45000]")
+    m = model("train.cars=3", f"train.coupling={coupling}", "train.carbody_masses=[60000, 40000, 45000]")
     vm = vehicle.train_matrices(m.vehicle, m.train, 0.0)   # no weight: the motion is all the forces'
     dt, n_steps, w = 5e-4, 400, vm.wheel_dofs.size
     nm = newmark.Newmark(dt)
@@ -149,8 +150,7 @@ def test_the_vehicle_parts_march_a_coupled_train_as_newmark_does():
     mass = np.diag(vm.mass).copy()
     train = fast.Train(vm.wheel_dofs, vm.carbody_dofs, vm.bounce_dofs, inverse, compliance, mass,
                        np.ascontiguousarray(vm.damping), vm.gravity_load.copy(), q.copy(), np.zeros(q.size),
-                       np.zeros(q.size), q.copy(), q[vm.carbody_dofs].copy(), 1.0, fast._spans(inverse),
-                       fast._spans(vm.damping), fast._spans(compliance))
+                       np.zeros(q.size), q.copy(), q[vm.carbody_dofs].copy(), 1.0, coupling == "independent")
     steps = fast.Steps(n_steps, dt, nm.coefficients(), 1, 0.0, np.zeros(w), 0.0, 1.0, 1, nm.coefficients())
     scratch = [np.empty(q.size) for _ in range(5)]
     marched = [q.copy()]

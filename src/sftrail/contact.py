@@ -60,7 +60,13 @@ def static_indentation(force, hertz_constant: float):
 def solve_linear(a, b, x):
     """x = -a^-1 b for a small dense Jacobian, Gaussian elimination with partial pivoting
     (a and b are overwritten)."""
-    n = b.size
+    solve_block(a, b, x, 0, b.size)
+
+
+@njit(cache=True, nogil=True)
+def solve_block(a, b, x, first, n):
+    """``solve_linear`` on a[:n, :n] and the entries first .. first + n - 1 of b and x, in place
+    (no slices: a slice is a strided array to numba, and its indexing costs more)."""
     for c in range(n):
         pivot = c
         for r in range(c + 1, n):
@@ -69,19 +75,19 @@ def solve_linear(a, b, x):
         if pivot != c:
             for k in range(n):
                 a[c, k], a[pivot, k] = a[pivot, k], a[c, k]
-            b[c], b[pivot] = b[pivot], b[c]
+            b[first + c], b[first + pivot] = b[first + pivot], b[first + c]
         for r in range(c + 1, n):
             f = a[r, c] / a[c, c]
             for k in range(c, n):
                 a[r, k] -= f * a[c, k]
-            b[r] -= f * b[c]
+            b[first + r] -= f * b[first + c]
     for c in range(n - 1, -1, -1):
-        acc = b[c]
+        acc = b[first + c]
         for k in range(c + 1, n):
-            acc -= a[c, k] * x[k]
-        x[c] = acc / a[c, c]
+            acc -= a[c, k] * x[first + k]
+        x[first + c] = acc / a[c, c]
     for c in range(n):
-        x[c] = -x[c]
+        x[first + c] = -x[first + c]
 
 
 @njit(cache=True, nogil=True, inline="always")
@@ -113,7 +119,7 @@ def solve_contacts(gap, compliance, rail_compliance, vehicle_compliance, p, hert
                 kh = hertz_slope(d, hertz_constant)
                 for j in range(first, last):
                     jac[i - first, j - first] = (1.0 if i == j else 0.0) + kh * compliance[i, j]
-            solve_linear(jac[:last - first, :last - first], res[first:last], dp[first:last])
+            solve_block(jac, res, dp, first, last - first)
         for i in range(n):
             p[i] += dp[i]
         change = 0.0

@@ -45,6 +45,8 @@ from .excitation import Excitation
 from .records import Passage, Solution, TubeHistory, output_stride
 from .window import TrackWindow, bays_needed, track_window
 
+CAR_DOFS, CAR_WHEELS = vehicle.N_DOF, contact.WHEELS_PER_CAR   # compile-time constants of the loops
+
 # kernel status codes
 OK, CONTACT_FAILED, NON_FINITE, DIVERGED = 0, 1, 2, 3
 
@@ -109,7 +111,7 @@ Window = namedtuple("Window", "factor band reach mass damping rail_rows ballast_
 Tube = namedtuple("Tube", "present factor stiffness mass damping element elements row u v a f_static "
                           "wave_u wave_v point_rows point_w wave_pu wave_pv")
 Train = namedtuple("Train", "wheel_dofs carbody_dofs bounce_dofs effective_inverse compliance mass damping gravity "
-                            "q qd qdd q_start carbody0 limit inverse_span damping_span compliance_span")
+                            "q qd qdd q_start carbody0 limit independent")
 Contacts = namedtuple("Contacts", "hertz tolerance max_iterations block pairs profile spacing fade force")
 Records = namedtuple("Records", "t zc ac sft zw p max_sft p_max p_min loss_steps loss_events max_zc max_ac summary")
 
@@ -186,7 +188,7 @@ def _wheel_weights(s, win, tube, t1, theta_w, ig, theta_t, u1, v1, rows, wts, ba
                 base[i] += tw[a] * (wave + train)
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, inline="always")
 def _free_window(s, win, hm, hc, rhs):
     """The window's displacement at the step's end without this step's wheel forces (total form)."""
     nm = s.newmark
@@ -199,23 +201,38 @@ def _free_window(s, win, hm, hc, rhs):
     _band_solve(win.factor, rhs)
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, inline="always")
 def _free_vehicle(s, train, hmv, hcv, rv, q0):
-    """The vehicle's displacements at the step's end without this step's wheel forces (each row of
-    the matrices over its ``*_span`` of columns: a car's own for independent cars)."""
+    """The vehicle's displacements at the step's end without this step's wheel forces. Independent
+    cars' matrices are block diagonal: each car's block alone, its size a compile-time constant
+    (the loops unrolled, the cost linear in the cars); coupled cars' inverse is dense."""
     nm = s.newmark
     n = train.q.size
     for k in range(n):
         hmv[k] = nm[0] * train.q[k] + nm[2] * train.qd[k] + nm[3] * train.qdd[k]
         hcv[k] = nm[1] * train.q[k] + nm[4] * train.qd[k] + nm[5] * train.qdd[k]
+    if train.independent:
+        for car in range(n // CAR_DOFS):
+            first = car * CAR_DOFS
+            for k in range(first, first + CAR_DOFS):
+                acc = train.gravity[k] + train.mass[k] * hmv[k]
+                for l in range(CAR_DOFS):
+                    acc += train.damping[k, first + l] * hcv[first + l]
+                rv[k] = acc
+            for k in range(first, first + CAR_DOFS):
+                acc = 0.0
+                for l in range(CAR_DOFS):
+                    acc += train.effective_inverse[k, first + l] * rv[first + l]
+                q0[k] = acc
+        return
     for k in range(n):
         acc = train.gravity[k] + train.mass[k] * hmv[k]
-        for l in range(train.damping_span[k, 0], train.damping_span[k, 1]):
+        for l in range(n):
             acc += train.damping[k, l] * hcv[l]
         rv[k] = acc
     for k in range(n):
         acc = 0.0
-        for l in range(train.inverse_span[k, 0], train.inverse_span[k, 1]):
+        for l in range(n):
             acc += train.effective_inverse[k, l] * rv[l]
         q0[k] = acc
 
@@ -271,16 +288,24 @@ def _finish_window(s, win, rows, wts, p, rhs):
         win.u[k] = rhs[k]
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, inline="always")
 def _finish_vehicle(s, train, q0, p, q1):
     """The vehicle's state at the step's end: the free response plus the wheel forces'; False if a
     displacement left ``limit`` of its static place (diverged, or not finite)."""
     n = train.q.size
-    for k in range(n):
-        acc = q0[k]
-        for j in range(train.compliance_span[k, 0], train.compliance_span[k, 1]):
-            acc += train.compliance[k, j] * p[j]
-        q1[k] = acc
+    if train.independent:   # a car's DOFs answer its own four wheels only
+        for k in range(n):
+            first = (k // CAR_DOFS) * CAR_WHEELS
+            acc = q0[k]
+            for j in range(CAR_WHEELS):
+                acc += train.compliance[k, first + j] * p[first + j]
+            q1[k] = acc
+    else:
+        for k in range(n):
+            acc = q0[k]
+            for j in range(p.size):
+                acc += train.compliance[k, j] * p[j]
+            q1[k] = acc
     for k in range(n):
         train.qd[k], train.qdd[k] = end_of_step(s.newmark, train.q[k], train.qd[k], train.qdd[k], q1[k])
         train.q[k] = q1[k]
@@ -305,7 +330,7 @@ def _subgrade_forces(win, tube, sleeper_rows, sleeper_w, sleeper_on, moved, f_ac
                 f_acc[sleeper_rows[j, a]] += sleeper_w[j, a] * f
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, inline="always")
 def _move_window(s, win, t1, swap):
     """Move the window one bay when the last wheel has passed one more sleeper; True if it moved."""
     if s.offsets[-1] + s.speed * t1 - win.margin < win.x[0] + win.sleeper:
@@ -419,17 +444,6 @@ def _kernel(s, win, tube, train, contacts, rec):
                 return NON_FINITE
     rec.summary[2] = worst
     return OK
-
-
-def _spans(matrix: np.ndarray) -> np.ndarray:
-    """Each row's [first, last + 1) nonzero column: independent cars' matrices are block diagonal,
-    so a row's products skip the other cars' exact zeros (the same sums, cost linear in the cars)."""
-    spans = np.zeros((matrix.shape[0], 2), dtype=np.int64)
-    for k, row in enumerate(matrix):
-        nonzero = np.flatnonzero(row)
-        if nonzero.size:
-            spans[k] = nonzero[0], nonzero[-1] + 1
-    return spans
 
 
 def _reach(factor: BandedCholesky, rows, tolerance: float = 1e-17) -> int:
@@ -583,7 +597,7 @@ def passage(model: Model, exc: Excitation, log=None) -> FastRun:
     train = Train(vm.wheel_dofs.astype(np.int64), vm.carbody_dofs.astype(np.int64), vm.bounce_dofs.astype(np.int64),
                   av_inv, compliance, np.diag(vm.mass).copy(), np.ascontiguousarray(vm.damping), vm.gravity_load.copy(),
                   q, np.zeros(q.size), np.zeros(q.size), q.copy(), q[vm.carbody_dofs].copy(),
-                  float(num.divergence_limit), _spans(av_inv), _spans(vm.damping), _spans(compliance))
+                  float(num.divergence_limit), model.train.coupling == "independent")
     block = contact.newton_block(w_count, n_cars)
     contacts = Contacts(float(g_hertz), float(num.contact_tolerance), int(num.contact_max_iterations), block,
                         _wheel_pairs(offsets, reach, win.bay_dofs, s), exc.profile.values,
