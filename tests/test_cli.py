@@ -96,6 +96,11 @@ BAD = [
     (["--points", "10,abc"], "--points"),
     (["--points", "5000"], "run.points"),
     (["--duration", "10"], "--duration"),
+    (["--cars", "0"], "--cars"),
+    (["--cars", "2.5"], "--cars"),
+    (["--set", "train.car_spacing=15"], "train.car_spacing"),
+    (["--cars", "2", "--set", "train.carbody_masses=[40000]"], "train.carbody_masses"),
+    (["--set", "train.coupling=glued"], "train.coupling"),
 ]
 
 

@@ -163,6 +163,28 @@ def test_a_set_over_any_model_key_runs_aggregates_and_plots_from_config_alone(tm
     assert jobs == {"simulate": 2 * 2, "aggregate": 1, "figure": 1}   # 2 spacings x 2 seeds, nothing rerun
 
 
+def test_the_trains_study_runs_aggregates_over_cars_and_draws_its_figures(tmp_path):
+    """config/trains.yaml on the quick study, with trains of 1 and 3 cars: the aggregate carries
+    ``car`` (NaN beyond the shorter train), the scalars stay the train's worst, every figure draws."""
+    work = copy_workflow(tmp_path)
+    trains = yaml.safe_load((ROOT / "config/trains.yaml").read_text())["study"]
+    trains["sets"]["trains"]["train.cars"] = [1, 3]
+    snakemake(work, "trains", extra={"study": trains})
+    with xr.open_dataset(work / "results/aggregate/trains.nc") as ds:
+        assert list(ds.car.values) == [1, 2, 3]
+        per_car = ds.car_max_carbody_acceleration
+        assert per_car.sel({"train.cars": 1}).sel(car=[2, 3]).isnull().all()
+        assert per_car.sel({"train.cars": 1}).sel(car=1).notnull().all()
+        assert per_car.sel({"train.cars": 3}).notnull().all()
+        assert "car" not in ds.max_carbody_acceleration.dims
+        np.testing.assert_allclose(ds.max_carbody_acceleration, per_car.max("car"))
+        # a longer train sinks the tube more (the train's weight, beyond the waves)
+        tube = ds.max_sft_displacement.max("x").sel(sea="operational").median("seed").squeeze()
+        assert float(tube.sel({"train.cars": 3})) > float(tube.sel({"train.cars": 1}))
+    for name in trains["figures"]:
+        assert (work / f"results/figures/{name}.png").stat().st_size > 10_000, name
+
+
 def test_the_paper_target_builds_the_statements_and_the_readings_matrix(study):
     """`snakemake paper` on the quick study (the default reading and one other): the tables, the
     page, both figures; every statement evaluated under both readings; the default target
