@@ -56,17 +56,11 @@ def static_indentation(force, hertz_constant: float):
     return hertz_constant * np.power(force, 2.0 / 3.0)
 
 
-@njit(cache=True, nogil=True, inline="always")
-def solve_linear(a, b, x):
-    """x = -a^-1 b for a small dense Jacobian, Gaussian elimination with partial pivoting
-    (a and b are overwritten)."""
-    solve_block(a, b, x, 0, b.size)
-
-
 @njit(cache=True, nogil=True)
 def solve_block(a, b, x, first, n):
-    """``solve_linear`` on a[:n, :n] and the entries first .. first + n - 1 of b and x, in place
-    (no slices: a slice is a strided array to numba, and its indexing costs more)."""
+    """x = -a^-1 b for a small dense Jacobian a[:n, :n] and the entries first .. first + n - 1 of b
+    and x, by Gaussian elimination with partial pivoting (a and b are overwritten). Offsets, not
+    slices: a slice is a strided array to numba, and its indexing costs more."""
     for c in range(n):
         pivot = c
         for r in range(c + 1, n):

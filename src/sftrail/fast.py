@@ -666,9 +666,10 @@ def run(model: Model, exc: Excitation, log=None) -> Solution:
 # ---- numba's cache and the parts ----------------------------------------------------------
 # numba keys a cached function to its own file only: a change to a compiled part it calls from
 # another module (contact.py, newmark.py, ...) would leave the old code in this file's cache
-# (numba's documentation, "Cache invalidation"). So this module's caches are dropped whenever
-# any part's source changes.
-PARTS = (banded, beam, contact, irregularity, newmark)
+# (numba's documentation, "Cache invalidation"), and so would a change to a global the kernel
+# froze at compile time (vehicle.N_DOF, contact.WHEELS_PER_CAR). So this module's caches are
+# dropped whenever any of these modules' source changes.
+PARTS = (banded, beam, contact, irregularity, newmark, vehicle)
 _CACHED = (_csr_axpy, _tube_weights, _cubic_in_time, _inverse, _tube_step, _wheel_weights, _free_window,
            _free_vehicle, _contact_problem, _finish_window, _finish_vehicle, _subgrade_forces, _move_window, _kernel)
 STAMP = "fast-parts.sha256"
