@@ -139,13 +139,10 @@ def solve_contacts(gap, compliance, rail_compliance, vehicle_compliance, p, hert
     return NOT_CONVERGED, change
 
 
-WHEELS_PER_CAR = 4
-
-
 def newton_block(wheels: int, cars: int) -> int:
-    """Wheels per diagonal block of the contact Jacobian (``solve_contacts``): all of them for one
-    car (exact Newton, as for the paper's vehicle), a car's four in a train (cost linear in the cars)."""
-    return wheels if cars == 1 else WHEELS_PER_CAR
+    """Wheels per diagonal block of the contact Jacobian (``solve_contacts``): one car's (for one
+    car, exact Newton, as for the paper's vehicle), so that a train's cost is linear in its cars."""
+    return wheels // cars
 
 
 @njit(cache=True, nogil=True, inline="always")

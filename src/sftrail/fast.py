@@ -45,7 +45,7 @@ from .excitation import Excitation
 from .records import Passage, Solution, TubeHistory, output_stride
 from .window import TrackWindow, bays_needed, track_window
 
-CAR_DOFS, CAR_WHEELS = vehicle.N_DOF, contact.WHEELS_PER_CAR   # compile-time constants of the loops
+CAR_DOFS, CAR_WHEELS = vehicle.N_DOF, vehicle.WHEELSETS   # compile-time constants of the loops
 
 # kernel status codes
 OK, CONTACT_FAILED, NON_FINITE, DIVERGED = 0, 1, 2, 3
@@ -667,7 +667,7 @@ def run(model: Model, exc: Excitation, log=None) -> Solution:
 # numba keys a cached function to its own file only: a change to a compiled part it calls from
 # another module (contact.py, newmark.py, ...) would leave the old code in this file's cache
 # (numba's documentation, "Cache invalidation"), and so would a change to a global the kernel
-# froze at compile time (vehicle.N_DOF, contact.WHEELS_PER_CAR). So this module's caches are
+# froze at compile time (vehicle.N_DOF, vehicle.WHEELSETS). So this module's caches are
 # dropped whenever any of these modules' source changes.
 PARTS = (banded, beam, contact, irregularity, newmark, vehicle)
 _CACHED = (_csr_axpy, _tube_weights, _cubic_in_time, _inverse, _tube_step, _wheel_weights, _free_window,

@@ -6,7 +6,7 @@ import time as clock
 
 import numpy as np
 
-from . import comfort, design, fast, frequency_response, io, maxima, peaks, reference, safety, waves
+from . import comfort, design, fast, frequency_response, io, maxima, peaks, reference, safety, vehicle, waves
 from . import factors as registry
 from .excitation import excitation
 from .randomness import streams
@@ -25,10 +25,11 @@ def simulate(model: Model, log=None) -> io.Dataset:
     if model.run.train:
         coords["time"] = v(("time",), res.time, "s", "time since the first wheelset entered the tunnel")
         coords["car"] = v(("car",), np.arange(1, res.cars + 1), "1", "car number in the train, 1 leading")
-        coords["wheelset"] = v(("wheelset",), np.arange(1, 5), "1", "wheelset number in its car, 1 leading")
+        coords["wheelset"] = v(("wheelset",), np.arange(1, vehicle.WHEELSETS + 1), "1",
+                               "wheelset number in its car, 1 leading")
         coords["car_position"] = v(("car",), model.train.car_spacing * np.arange(res.cars), "m",
                                    "distance of the car's centre behind the leading car's")
-        per_wheel = lambda a: np.asarray(a).reshape(a.shape[:-1] + (res.cars, 4))  # noqa: E731
+        per_wheel = lambda a: np.asarray(a).reshape(a.shape[:-1] + (res.cars, vehicle.WHEELSETS))  # noqa: E731
         wheels, series = ("car", "wheelset"), ("time", "car", "wheelset")
         data = {
             "carbody_displacement": v(("time", "car"), res.carbody_displacement, "m",
@@ -98,7 +99,7 @@ def _indices(model: Model, res) -> dict:
     train's worst (the scalars, as for the paper's single vehicle)."""
     v = io.variable
     rate = model.output.rate
-    shape = (res.cars, 4)
+    shape = (res.cars, vehicle.WHEELSETS)
     p0 = res.static_wheel_load.reshape(shape)
     reduction = safety.wheel_load_reduction(res.min_wheel_rail_force.reshape(shape), p0)
     dynamic = safety.dynamic_load_ratio(res.max_wheel_rail_force.reshape(shape), p0)

@@ -17,7 +17,7 @@ of the next (half a car spacing from each centre; half the coupler in the half m
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -25,7 +25,8 @@ from . import contact
 from .params import Train, Vehicle
 
 N_DOF = 10                      # per car
-WHEEL_DOFS = np.arange(6, 10)   # of one car
+WHEELSETS = 4                   # per car
+WHEEL_DOFS = np.arange(N_DOF - WHEELSETS, N_DOF)   # of one car
 CARBODY_BOUNCE, CARBODY_PITCH = 0, 1
 BOUNCE = np.array([0, 2, 4, 6, 7, 8, 9])   # the DOFs of a car that are displacements (m), not rotations
 SIDES = 2  # the modelled half carries one of two sides
@@ -116,8 +117,9 @@ def train_matrices(v: Vehicle, train: Train, gravity: float) -> VehicleMatrices:
     if train.coupling == "coupled":
         loads = _supported_loads(vm)
     else:   # each car statically determinate: a quarter of its weight on each wheel
-        loads = np.repeat([-float(weight[N_DOF * car:N_DOF * (car + 1)].sum()) / 4.0 for car in cars], 4)
-    return VehicleMatrices(vm.mass, c, k, weight, offsets, wheel_dofs, vm.carbody_dofs, vm.bounce_dofs, loads)
+        loads = np.repeat([-float(weight[N_DOF * car:N_DOF * (car + 1)].sum()) / WHEELSETS for car in cars],
+                          WHEELSETS)
+    return replace(vm, static_wheel_loads=loads)
 
 
 def _supported_loads(vm: VehicleMatrices) -> np.ndarray:
