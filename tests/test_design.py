@@ -77,7 +77,12 @@ def test_design_chart_holds_the_largest_std_along_the_tube():
     system = fr.tube_system(case, 5.0)
     along = fr.displacement_std(case, system, excitation(case).loads, np.arange(5.0, 600.0, 5.0))
     assert chart.displacement_std[1, 1] == pytest.approx(along.max(), rel=1e-12)
-    assert chart.worst_position[1, 1] == pytest.approx(5.0 + 5.0 * np.argmax(along))
+    # moorings at 100 ... 500 m: the tube is symmetric, the largest value comes twice (x and L - x);
+    # the chart names the first from x = 0 of those equal to the largest to the last bits
+    np.testing.assert_allclose(along, along[::-1], rtol=1e-9)
+    first = np.flatnonzero(along >= along.max() * (1 - 1e-9))[0]
+    assert chart.worst_position[1, 1] == pytest.approx(5.0 + 5.0 * first)
+    assert chart.worst_position[1, 1] <= 300.0
 
 
 def test_largest_safe_spacing_counts_only_unbroken_safe_spacings():

@@ -72,10 +72,8 @@ class BandedCholesky:
     """Cholesky factor of a symmetric positive definite banded matrix; solves many RHS at once."""
 
     def __init__(self, a: sp.spmatrix):
-        low = sp.tril(a, format="coo")
-        self.bandwidth = int((low.row - low.col).max()) if low.nnz else 0
-        ab = np.zeros((self.bandwidth + 1, a.shape[0]))
-        ab[low.row - low.col, low.col] = low.data
+        ab = lower_band(a)
+        self.bandwidth = ab.shape[0] - 1
         self.factor = np.ascontiguousarray(sla.cholesky_banded(ab, lower=True, check_finite=False))
 
     def solve(self, b):
@@ -129,3 +127,118 @@ class InverseColumns:
             self.last_used[s] = self.clock
             slots[k] = s
         return slots.reshape(np.shape(dofs))
+
+
+HARMONIC_BLOCK = 32  # frequencies solved together (8 to 256 measured on 218: 32 fastest)
+
+
+def lower_band(a: sp.spmatrix, bandwidth: int | None = None) -> np.ndarray:
+    """Lower band storage ab[i - j, j] = a[i, j] (i >= j) of a symmetric sparse matrix."""
+    low = sp.tril(a, format="coo")
+    if bandwidth is None:
+        bandwidth = int((low.row - low.col).max()) if low.nnz else 0
+    ab = np.zeros((bandwidth + 1, a.shape[0]))
+    np.add.at(ab, (low.row - low.col, low.col), low.data)
+    return ab
+
+
+def solve_harmonic(k, m, c, q, omega) -> np.ndarray:
+    """Steady amplitudes X (n, n_f), complex, of (K - w_f^2 M + i w_f C) X[:, f] = Q[:, f].
+
+    k, m, c (p + 1, n): real lower band storage (``lower_band``) of symmetric K, M and C; q
+    (n, n_f) complex; omega (n_f,) rad/s, > 0. All frequencies in one compiled pass.
+    """
+    return _harmonic(*(np.ascontiguousarray(a, dtype=float) for a in (k, m, c)),
+                     np.ascontiguousarray(q, dtype=complex), np.ascontiguousarray(omega, dtype=float))
+
+
+@njit(cache=True, nogil=True, error_model="numpy")  # no zero-division checks in the loops
+def _harmonic(k, m, c, q, omega):  # pragma: no cover - compiled
+    """LDL^T of the complex symmetric band matrix per frequency, without pivoting.
+
+    No pivoting is needed: with K, M, C symmetric positive definite and w > 0, -i (K - w^2 M +
+    i w C) has the positive definite Hermitian part w C, so no leading block is singular and
+    elimination in the natural order cannot break down (Golub & Van Loan, Matrix
+    Computations, 4th ed., section 4.2.4). Its growth is bounded through the damping;
+    tests/test_banded.py checks the result against LAPACK's pivoted band solve and against
+    an extended-precision solve.
+
+    Frequencies in blocks of HARMONIC_BLOCK, innermost, with real and imaginary parts in
+    separate arrays: the loops vectorise and a block's working set stays in the L1 cache.
+    """
+    p = k.shape[0] - 1
+    n, nf = q.shape
+    out = np.empty((n, nf), dtype=np.complex128)
+    nb = HARMONIC_BLOCK
+    a_re = np.zeros((p + 1, p + 1, nb))    # the active block A[j:j+p+1, j:j+p+1], lower triangle
+    a_im = np.zeros((p + 1, p + 1, nb))
+    l_re = np.zeros((n, p, nb))            # L[j + r, j], r = 1..p
+    l_im = np.zeros((n, p, nb))
+    d_re = np.zeros((n, nb))               # 1 / D[j]
+    d_im = np.zeros((n, nb))
+    y_re = np.zeros((n, nb))
+    y_im = np.zeros((n, nb))
+    w = np.zeros(nb)
+    w2 = np.zeros(nb)
+    for f0 in range(0, nf, nb):
+        width = min(nb, nf - f0)
+        for f in range(nb):                # a short last block repeats its last frequency
+            w[f] = omega[f0 + min(f, width - 1)]
+            w2[f] = w[f] * w[f]
+        for i in range(n):
+            for f in range(nb):
+                z = q[i, f0 + min(f, width - 1)]
+                y_re[i, f], y_im[i, f] = z.real, z.imag
+        for r in range(min(p + 1, n)):
+            for s in range(r + 1):
+                for f in range(nb):
+                    a_re[r, s, f] = k[r - s, s] - w2[f] * m[r - s, s]
+                    a_im[r, s, f] = w[f] * c[r - s, s]
+        for j in range(n):
+            reach = min(p, n - 1 - j)
+            for f in range(nb):
+                u, v = a_re[0, 0, f], a_im[0, 0, f]
+                h = 1.0 / (u * u + v * v)
+                d_re[j, f], d_im[j, f] = u * h, -v * h
+            for r in range(1, reach + 1):
+                for f in range(nb):
+                    u, v = a_re[r, 0, f], a_im[r, 0, f]
+                    l_re[j, r - 1, f] = u * d_re[j, f] - v * d_im[j, f]
+                    l_im[j, r - 1, f] = u * d_im[j, f] + v * d_re[j, f]
+            for r in range(1, reach + 1):
+                for s in range(1, r + 1):       # A[r, s] -= L[r, j] A[s, j]
+                    for f in range(nb):
+                        u, v = l_re[j, r - 1, f], l_im[j, r - 1, f]
+                        x, z = a_re[s, 0, f], a_im[s, 0, f]
+                        a_re[r, s, f] -= u * x - v * z
+                        a_im[r, s, f] -= u * z + v * x
+                for f in range(nb):             # forward substitution, right-looking
+                    u, v = l_re[j, r - 1, f], l_im[j, r - 1, f]
+                    x, z = y_re[j, f], y_im[j, f]
+                    y_re[j + r, f] -= u * x - v * z
+                    y_im[j + r, f] -= u * z + v * x
+            for r in range(p):
+                for s in range(r + 1):
+                    for f in range(nb):
+                        a_re[r, s, f] = a_re[r + 1, s + 1, f]
+                        a_im[r, s, f] = a_im[r + 1, s + 1, f]
+            if j + 1 + p < n:                   # the block's new last row: untouched matrix entries
+                for s in range(p + 1):
+                    col = j + 1 + s
+                    for f in range(nb):
+                        a_re[p, s, f] = k[p - s, col] - w2[f] * m[p - s, col]
+                        a_im[p, s, f] = w[f] * c[p - s, col]
+        for j in range(n - 1, -1, -1):          # x = D^-1 y - L^T x
+            reach = min(p, n - 1 - j)
+            for f in range(nb):
+                u, v = y_re[j, f], y_im[j, f]
+                x_re = u * d_re[j, f] - v * d_im[j, f]
+                x_im = u * d_im[j, f] + v * d_re[j, f]
+                for r in range(1, reach + 1):
+                    g, h = l_re[j, r - 1, f], l_im[j, r - 1, f]
+                    x_re -= g * y_re[j + r, f] - h * y_im[j + r, f]
+                    x_im -= g * y_im[j + r, f] + h * y_re[j + r, f]
+                y_re[j, f], y_im[j, f] = x_re, x_im
+            for f in range(width):
+                out[j, f0 + f] = complex(y_re[j, f], y_im[j, f])
+    return out

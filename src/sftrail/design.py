@@ -14,9 +14,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import frequency_response
-from .params import Model
+from . import frequency_response, hydrodynamics
 from .excitation import excitation
+from .params import Model
+from .structure import TUBE_SHARE
 
 
 @dataclass(frozen=True)
@@ -47,6 +48,17 @@ def largest_safe_spacing(spacing, displacement_std, limit: float) -> np.ndarray:
     return np.where(count > 0, spacing[np.maximum(count - 1, 0)], np.nan)
 
 
+# Values this close to the largest are ties: a symmetric tube in a beam sea has the same value at
+# x and L - x, and which of the two wins by the last bits depends on the order of the arithmetic
+RELATIVE_TIE = 1e-9
+
+
+def worst_node(std) -> int:
+    """Index of the largest value, the first (from x = 0) among those within RELATIVE_TIE of it."""
+    std = np.asarray(std)
+    return int(np.argmax(std >= std.max() * (1.0 - RELATIVE_TIE)))
+
+
 def chart(model: Model, spacings, periods, limit: float, log=None) -> DesignChart:
     """The chart for the model's sea state (JONSWAP), depth and tube, over ``spacings`` (m) and
     peak ``periods`` (s). Evaluated at every node of the tube mesh of the fast solver."""
@@ -57,21 +69,32 @@ def chart(model: Model, spacings, periods, limit: float, log=None) -> DesignChar
     element = model.numerics.fast.tunnel_element_length
     sigma = np.zeros((spacings.size, periods.size))
     where = np.zeros_like(sigma)
+    cases, systems = [], []
     first = np.zeros(spacings.size)
-    seas = [dataclasses.replace(model.sea, period=float(tp)) for tp in periods]
-    loads = [excitation(dataclasses.replace(model, sea=sea)).loads for sea in seas]
     for i, spacing in enumerate(spacings):
-        tunnel = dataclasses.replace(model.tunnel, mooring_spacing=float(spacing))
-        case = dataclasses.replace(model, tunnel=tunnel)
-        system = frequency_response.tube_system(case, element)
-        first[i] = frequency_response.modes(system, 1, wet=True)[0][0]
-        nodes = system.mesh.nodes[1:-1]
-        for j, sea in enumerate(seas):
-            std = frequency_response.response_moments(dataclasses.replace(case, sea=sea), system, loads[j],
-                                                      nodes).displacement_std
-            k = int(np.argmax(std))
+        case = dataclasses.replace(model, tunnel=dataclasses.replace(model.tunnel, mooring_spacing=float(spacing)))
+        cases.append(case)
+        systems.append(frequency_response.tube_system(case, element))
+        first[i] = frequency_response.modes(systems[i], 1, wet=True)[0][0]
+    # the mesh does not depend on the spacing: one sea's element integrals serve every spacing
+    mesh, t = systems[0].mesh, model.tunnel
+    ci = hydrodynamics.inertia_force_coefficient(model.hydro.added_mass_coefficient, model.sea.water_density,
+                                                 t.outer_diameter)
+    nodes = mesh.nodes[1:-1]
+    for j, tp in enumerate(periods):
+        sea = dataclasses.replace(model.sea, period=float(tp))
+        loads = excitation(dataclasses.replace(model, sea=sea)).loads
+        nodal = hydrodynamics.nodal_loads(loads, 0.0, mesh.element_length, mesh.n_elements, ci, t.depth,
+                                          t.water_depth, share=TUBE_SHARE)
+        for i, (case, system) in enumerate(zip(cases, systems)):
+            std = frequency_response.response_moments(dataclasses.replace(case, sea=sea), system, loads, nodes,
+                                                      nodal=nodal).displacement_std
+            k = worst_node(std)
             sigma[i, j], where[i, j] = std[k], nodes[k]
         if log:
-            log(f"design chart: spacing {spacing:g} m done, first wet mode {first[i]:.3f} Hz, "
+            log(f"design chart: peak period {tp:g} s done, largest std {sigma[:, j].max():.3g} m")
+    if log:
+        for i, spacing in enumerate(spacings):
+            log(f"design chart: spacing {spacing:g} m, first wet mode {first[i]:.3f} Hz, "
                 f"largest std {sigma[i].max():.3g} m")
     return DesignChart(spacings, periods, sigma, where, first, float(limit))

@@ -19,12 +19,12 @@ half of the pre-run, here the exact time average of the steady response over tha
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
-import scipy.linalg as sla
 import scipy.sparse as sp
 
-from . import hydrodynamics
+from . import banded, beam, hydrodynamics
 from . import tunnel as tube
 from .params import Model
 from .structure import TUBE_SHARE
@@ -51,6 +51,38 @@ class TubeSystem:
     def drag_matrix(self, drag) -> sp.csr_matrix:
         """Linearised drag matrix (Eq. 7b) of the tube share for b per element, N s/m."""
         return self._free(tube.distributed_matrix(TUBE_SHARE * np.asarray(drag, dtype=float), self.mesh))
+
+    @cached_property
+    def bandwidth(self) -> int:
+        coo = sp.coo_matrix(self.stiffness + self.mass + self.damping)
+        return int(np.max(np.abs(coo.row - coo.col)))
+
+    @cached_property
+    def bands(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Lower band storage (banded.lower_band) of stiffness, mass and structural damping."""
+        return tuple(banded.lower_band(a, self.bandwidth) for a in (self.stiffness, self.mass, self.damping))
+
+    @cached_property
+    def _drag_band_map(self) -> sp.csr_matrix:
+        """Linear map from b per element to the lower band storage (flattened) of drag_matrix(b)."""
+        dofs = beam.element_dofs(self.mesh.n_elements)
+        unit = TUBE_SHARE * beam.consistent_mass(1.0, self.mesh.element_length)
+        rows, cols = self.row[np.repeat(dofs, 4, axis=1)], self.row[np.tile(dofs, (1, 4))]
+        values = np.broadcast_to(unit.ravel(), rows.shape)
+        element = np.broadcast_to(np.arange(dofs.shape[0])[:, None], rows.shape)
+        keep = (rows >= 0) & (cols >= 0) & (rows >= cols)
+        flat = (rows - cols)[keep] * self.n + cols[keep]
+        return sp.csr_matrix((values[keep], (flat, element[keep])),
+                             shape=((self.bandwidth + 1) * self.n, dofs.shape[0]))
+
+    def damping_band(self, drag) -> np.ndarray:
+        """Lower band storage of the structural damping plus the drag matrix for b per element."""
+        drag_band = (self._drag_band_map @ np.asarray(drag, dtype=float)).reshape(self.bandwidth + 1, self.n)
+        return self.bands[2] + drag_band
+
+    @cached_property
+    def midpoint_operator(self) -> sp.csr_matrix:
+        return self.operator(self.mesh.midpoints)
 
     def _free(self, a) -> sp.csr_matrix:
         return sp.csr_matrix(a)[self.free][:, self.free]
@@ -99,23 +131,15 @@ def modes(system: TubeSystem, count: int, wet: bool):
     return freqs, x, tube.normalised_shapes((system.operator(x) @ vecs).T)
 
 
-def _band(a: sp.spmatrix, half_bandwidth: int) -> np.ndarray:
-    """LAPACK general band storage ab[u + i - j, j] = a[i, j] with u = l = half_bandwidth."""
-    coo = sp.coo_matrix(a)
-    ab = np.zeros((2 * half_bandwidth + 1, a.shape[0]), dtype=complex)
-    ab[half_bandwidth + coo.row - coo.col, coo.col] = coo.data
-    return ab
+def steady_response(system: TubeSystem, damping, loads: np.ndarray, omega: np.ndarray) -> np.ndarray:
+    """Complex amplitudes U (n, n_components), m, of the steady response to loads Q (n, n_components), N.
 
-
-def steady_response(system: TubeSystem, damping: sp.spmatrix, loads: np.ndarray, omega: np.ndarray) -> np.ndarray:
-    """Complex amplitudes U (n, n_components), m, of the steady response to loads Q (n, n_components), N."""
-    coo = sp.coo_matrix(system.stiffness + system.mass + damping)
-    hb = int(np.max(np.abs(coo.row - coo.col)))
-    k, m, c = (_band(a, hb) for a in (system.stiffness, system.mass, damping))
-    out = np.empty((system.n, omega.size), dtype=complex)
-    for j, w in enumerate(omega):
-        out[:, j] = sla.solve_banded((hb, hb), k - w * w * m + 1j * w * c, loads[:, j], check_finite=False)
-    return out
+    ``damping``: the damping matrix (sparse), or its lower band storage (TubeSystem.damping_band).
+    """
+    if sp.issparse(damping):
+        damping = banded.lower_band(damping, system.bandwidth)
+    k, m, _ = system.bands
+    return banded.solve_harmonic(k, m, damping, loads, omega)
 
 
 def window_average(theta: np.ndarray, t_from: float, t_to: float) -> np.ndarray:
@@ -168,12 +192,13 @@ class WaveResponse:
 
 
 def wave_response(model: Model, system: TubeSystem, loads: WaveField, log=None,
-                  stationary: bool = False) -> WaveResponse:
+                  stationary: bool = False, nodal: hydrodynamics.NodalLoads | None = None) -> WaveResponse:
     """Steady tube response to ``loads`` with the drag linearisation iterated (Eq. 4).
 
     The relative-velocity statistics of each pass are those of the second half of the pre-run
     (as the time-domain reference measures them), or with ``stationary`` those of the stationary
-    sea (the spectral value, for ``displacement_std``).
+    sea (the spectral value, for ``displacement_std``). ``nodal``: the element integrals of
+    ``loads`` on the system's mesh (hydrodynamics.nodal_loads), when the caller reuses them.
     """
     t = model.tunnel
     n_el = system.mesh.n_elements
@@ -182,17 +207,17 @@ def wave_response(model: Model, system: TubeSystem, loads: WaveField, log=None,
     rho, d = model.sea.water_density, t.outer_diameter
     ci = hydrodynamics.inertia_force_coefficient(model.hydro.added_mass_coefficient, rho, d)
     mesh = system.mesh
-    water = hydrodynamics.element_velocity_amplitudes(loads, mesh.midpoints, t.depth, t.water_depth)
-    at_mid = system.operator(mesh.midpoints)
+    at_mid = system.midpoint_operator
     window = (0.5 * model.run.pre_run, model.run.pre_run)
+    if nodal is None:
+        nodal = hydrodynamics.nodal_loads(loads, 0.0, mesh.element_length, n_el, ci, t.depth, t.water_depth,
+                                          share=TUBE_SHARE)
 
     def respond(b):
-        q = hydrodynamics.load_amplitudes(loads, 0.0, mesh.element_length, n_el, b, ci, t.depth,
-                                          t.water_depth, share=TUBE_SHARE)[system.free]
-        return steady_response(system, system.damping + system.drag_matrix(b), q, loads.omega)
+        return steady_response(system, system.damping_band(b), nodal.at(b, system.row), loads.omega)
 
     def relative_std(amp):
-        relative = water - (at_mid @ amp) * (1j * loads.omega)[None, :]
+        relative = nodal.midpoint_velocity - (at_mid @ amp) * (1j * loads.omega)[None, :]
         if window[1] > window[0] and not stationary:
             return windowed_std(relative, loads.omega, *window)
         return np.sqrt(0.5 * np.sum(np.abs(relative) ** 2, axis=1))   # the stationary value
@@ -224,14 +249,15 @@ class SpectralMoments:
         return np.sqrt(self.m2)
 
 
-def response_moments(model: Model, system: TubeSystem, loads: WaveField, points, log=None) -> SpectralMoments:
+def response_moments(model: Model, system: TubeSystem, loads: WaveField, points, log=None,
+                     nodal: hydrodynamics.NodalLoads | None = None) -> SpectralMoments:
     """Spectral moments of the tube displacement at ``points`` (m) in the stationary sea.
 
     sigma^2(x) = m0 = sum_k |U_k(x)|^2 / 2 = int |H(x, w)|^2 S(w) dw on the frequency grid,
     with the drag linearised on the stationary relative velocity (Eq. 4): no Monte Carlo, no
     seed (the component amplitudes are the spectrum's; the random phases do not enter).
     """
-    response = wave_response(model, system, loads, log=log, stationary=True)
+    response = wave_response(model, system, loads, log=log, stationary=True, nodal=nodal)
     at = system.operator(np.asarray(points, dtype=float)) @ response.amplitudes
     power = 0.5 * np.abs(at) ** 2
     w = loads.omega

@@ -15,6 +15,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
+from numba import njit
 
 from .beam import gauss_points, shape_functions
 from .waves import WaveField
@@ -115,6 +116,71 @@ def element_velocity_amplitudes(field: WaveField, x_mid: np.ndarray, depth: floa
     return u[None, :] * np.exp(-1j * np.outer(x_mid, field.kappa))
 
 
+@dataclass(frozen=True)
+class NodalLoads:
+    """Consistent nodal excitation amplitudes (Eq. 7c) of a uniform tube mesh, split by what
+    they depend on: Q(b) = inertia + sum_e b_e velocity_e, linear in the drag b per element.
+
+    The drag linearisation (Eq. 4) changes only b, so the wave field's integrals over the
+    elements are done once per sea, not once per pass (nor per mooring spacing); the particle
+    velocity at the element midpoints, which the linearisation measures, comes with them.
+    """
+
+    inertia: np.ndarray    # (2 (n_elements + 1), n_components), complex, N: (1 + Ca) rho A du/dt
+    velocity: np.ndarray   # (4, n_elements, n_components), complex, m^2/s: int N_a u dx per element
+    midpoint_velocity: np.ndarray  # (n_elements, n_components), complex, m/s: u at element midpoints
+
+    def at(self, drag, rows=None) -> np.ndarray:
+        """Q (2 (n_elements + 1), n_components), complex, N, for b per element (N s/m^2).
+
+        ``rows``: the row of each tube DOF in the result (-1: left out), as TubeSystem.row.
+        """
+        n_dofs = self.inertia.shape[0]
+        rows = np.arange(n_dofs) if rows is None else np.asarray(rows)
+        return _loads_at(self.inertia, self.velocity, np.asarray(drag, dtype=float), rows, int(np.sum(rows >= 0)))
+
+
+@njit(cache=True, nogil=True)
+def _loads_at(inertia, velocity, drag, rows, n_rows):  # pragma: no cover - compiled
+    """inertia + sum_e b_e velocity_e in the rows given; node e's (w, theta) are DOFs 2e, 2e + 1,
+    so shape function a of element e adds at DOF 2e + a."""
+    nf = inertia.shape[1]
+    q = np.empty((n_rows, nf), dtype=np.complex128)
+    for dof in range(inertia.shape[0]):
+        if rows[dof] >= 0:
+            q[rows[dof]] = inertia[dof]
+    for a in range(4):
+        for e in range(velocity.shape[1]):
+            r = rows[2 * e + a]
+            if r >= 0:
+                for f in range(nf):
+                    q[r, f] += drag[e] * velocity[a, e, f]
+    return q
+
+
+def nodal_loads(field: WaveField, origin: float, element_length: float, n_elements: int,
+                inertia_coefficient: float, depth: float, water_depth: float, share: float = 1.0,
+                quadrature: int = 4) -> NodalLoads:
+    """The element integrals of the wave field on a uniform tube mesh from ``origin`` (m), by
+    Gauss quadrature; ``share`` scales the load (the tube share carried by the modelled half)."""
+    u = field.complex_velocity(depth, water_depth)                 # (n_k,)
+    velocity = np.zeros((4, n_elements, field.size), dtype=complex)
+    starts = origin + element_length * np.arange(n_elements)
+    points, weights = gauss_points(quadrature)
+    for xi, w in zip(points, weights):
+        n = shape_functions(xi, element_length)                     # (4,)
+        local = u[None, :] * np.exp(-1j * np.outer(starts + xi * element_length, field.kappa))
+        local *= share * w * element_length
+        for a in range(4):
+            velocity[a] += n[a] * local
+    inertia = np.zeros((2 * (n_elements + 1), field.size), dtype=complex)
+    factor = inertia_coefficient * 1j * field.omega[None, :]
+    for a in range(4):
+        inertia[a:a + 2 * n_elements:2] += factor * velocity[a]
+    midpoints = origin + (np.arange(n_elements) + 0.5) * element_length
+    return NodalLoads(inertia, velocity, element_velocity_amplitudes(field, midpoints, depth, water_depth))
+
+
 def load_amplitudes(field: WaveField, origin: float, element_length: float, n_elements: int,
                     drag: np.ndarray, inertia_coefficient: float, depth: float, water_depth: float,
                     share: float = 1.0, quadrature: int = 4) -> np.ndarray:
@@ -124,16 +190,5 @@ def load_amplitudes(field: WaveField, origin: float, element_length: float, n_el
     nodal load vector is F(t) = Re[Q exp(i w t)]. ``drag`` is b per element (N s/m^2);
     ``share`` scales the load (the tube share carried by the modelled half).
     """
-    u = field.complex_velocity(depth, water_depth)                 # (n_k,)
-    q = np.zeros((2 * (n_elements + 1), field.size), dtype=complex)
-    starts = origin + element_length * np.arange(n_elements)
-    force_factor = inertia_coefficient * 1j * field.omega[None, :] + drag[:, None]   # (n_el, n_k)
-    points, weights = gauss_points(quadrature)
-    for xi, w in zip(points, weights):
-        n = shape_functions(xi, element_length)                     # (4,)
-        local = force_factor * u[None, :] * np.exp(-1j * np.outer(starts + xi * element_length, field.kappa))
-        local *= share * w * element_length
-        for a in range(4):
-            rows = 2 * np.arange(n_elements) + a
-            q[rows] += n[a] * local
-    return q
+    return nodal_loads(field, origin, element_length, n_elements, inertia_coefficient, depth, water_depth,
+                       share, quadrature).at(drag)
