@@ -171,3 +171,21 @@ def test_same_inputs_give_identical_data(tmp_path, quick_run):
         for name in quick_run.data_vars:
             np.testing.assert_array_equal(again[name].values, quick_run[name].values, err_msg=name)
         assert again.attrs["config_sha256"] == quick_run.attrs["config_sha256"]
+
+
+def test_configs_parse_the_same_by_libyaml_and_by_pure_python():
+    """The configs are read with libyaml's parser when PyYAML has it: the same values as PyYAML's own."""
+    from pathlib import Path
+
+    import yaml
+
+    from sftrail.config import parse_yaml
+
+    root = Path(__file__).resolve().parents[1]
+    files = sorted((root / "config").glob("*.yaml")) + [root / "src" / "sftrail" / "data" / "config.yaml"]
+    assert len(files) >= 3
+    for path in files:
+        text = path.read_text()
+        assert parse_yaml(text) == yaml.load(text, Loader=yaml.SafeLoader), path.name
+    for raw in ("1.0e-6", "1e-6", "[25, 50]", "{a: 1}", "yes", ".inf", "0.5"):
+        assert parse_yaml(raw) == yaml.load(raw, Loader=yaml.SafeLoader)

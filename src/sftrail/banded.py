@@ -1,9 +1,10 @@
-"""Banded symmetric positive definite systems: one Cholesky factorisation, many solves.
+"""Banded linear systems: symmetric positive definite ones factorised once and solved many times,
+and the tube's complex symmetric harmonic systems solved for every frequency at once.
 
-The factor comes from LAPACK (``scipy.linalg.cholesky_banded``, lower form: ``cb[i - j, j] =
+The Cholesky factor comes from LAPACK (``scipy.linalg.cholesky_banded``, lower form: ``cb[i - j, j] =
 L[i, j]``). The triangular solves run in one compiled pass over the factor for all right-hand
 sides at once (numba), which reads the factor twice per solve instead of twice per column;
-without numba, LAPACK's ``pbtrs`` does the same work column by column.
+LAPACK's ``pbtrs`` (``BandedCholesky.solve_lapack``) is the independent check.
 """
 
 from __future__ import annotations
@@ -11,60 +12,68 @@ from __future__ import annotations
 import numpy as np
 import scipy.linalg as sla
 import scipy.sparse as sp
-
-try:
-    from numba import njit
-except ImportError:  # pragma: no cover - numba is in environment.txt
-    njit = None
+from numba import njit
 
 
-def _substitute(cb, b):
-    """Solve L L^T x = b in place; cb (kd + 1, n) lower band of L, b (n, m) C-ordered."""
+def unit_form(cb) -> np.ndarray:
+    """The factor as L = U D, U unit lower: ``uf[j, 0] = 1 / L[j, j]^2``, ``uf[j, r] = L[j + r, j] /
+    L[j, j]`` (r = 1..kd), row-major so that a column of U is contiguous.
+
+    L L^T x = b becomes U z = b, U^T x = z / L[j, j]^2: no division in the substitutions, whose
+    every step depends on the one before (a division there costs its latency at every row).
+    """
     kd = cb.shape[0] - 1
+    n = cb.shape[1]
+    uf = np.zeros((n, kd + 1))
+    d = cb[0]
+    uf[:, 0] = 1.0 / (d * d)
+    for r in range(1, kd + 1):
+        uf[: n - r, r] = cb[r, : n - r] / d[: n - r]
+    return uf
+
+
+def _substitute(uf, b):
+    """Solve L L^T x = b in place; uf (n, kd + 1) the factor's ``unit_form``, b (n, m) C-ordered.
+
+    Both substitutions column by column: a row's value is final before it updates the kd rows
+    after (before) it, so each row waits on one multiply-add, not on a sum of kd.
+    """
+    kd = uf.shape[1] - 1
     n, m = b.shape
-    for j in range(n):
-        d = cb[0, j]
-        for r in range(m):
-            b[j, r] /= d
-        top = min(n - 1, j + kd)
-        for i in range(j + 1, top + 1):
-            lij = cb[i - j, j]
+    for j in range(n):                       # U z = b, then z / L[j, j]^2
+        for i in range(j + 1, min(n - 1, j + kd) + 1):
+            uij = uf[j, i - j]
             for r in range(m):
-                b[i, r] -= lij * b[j, r]
-    for j in range(n - 1, -1, -1):
-        top = min(n - 1, j + kd)
-        for i in range(j + 1, top + 1):
-            lij = cb[i - j, j]
-            for r in range(m):
-                b[j, r] -= lij * b[i, r]
-        d = cb[0, j]
+                b[i, r] -= uij * b[j, r]
+        w = uf[j, 0]
         for r in range(m):
-            b[j, r] /= d
+            b[j, r] *= w
+    for j in range(n - 1, -1, -1):           # U^T x = z / L[j, j]^2
+        for i in range(max(0, j - kd), j):
+            uji = uf[i, j - i]
+            for r in range(m):
+                b[i, r] -= uji * b[j, r]
     return b
 
 
-def _substitute_vector(cb, b):
+def _substitute_vector(uf, b):
     """As ``_substitute`` for one right-hand side b (n,): the hot path of a time step."""
-    kd = cb.shape[0] - 1
+    kd = uf.shape[1] - 1
     n = b.shape[0]
     for j in range(n):
-        b[j] /= cb[0, j]
         bj = b[j]
         for i in range(j + 1, min(n - 1, j + kd) + 1):
-            b[i] -= cb[i - j, j] * bj
+            b[i] -= uf[j, i - j] * bj
+        b[j] = bj * uf[j, 0]
     for j in range(n - 1, -1, -1):
-        acc = b[j]
-        for i in range(j + 1, min(n - 1, j + kd) + 1):
-            acc -= cb[i - j, j] * b[i]
-        b[j] = acc / cb[0, j]
+        xj = b[j]
+        for i in range(max(0, j - kd), j):
+            b[i] -= uf[i, j - i] * xj
     return b
 
 
-if njit is not None:
-    _compiled = njit(cache=True, nogil=True)(_substitute)
-    _compiled_vector = njit(cache=True, nogil=True)(_substitute_vector)
-else:  # pragma: no cover
-    _compiled = _compiled_vector = None
+_compiled = njit(cache=True, nogil=True)(_substitute)
+_compiled_vector = njit(cache=True, nogil=True)(_substitute_vector)
 compiled_substitute_vector = _compiled_vector  # callable from other compiled code (fast solver)
 
 
@@ -75,15 +84,14 @@ class BandedCholesky:
         ab = lower_band(a)
         self.bandwidth = ab.shape[0] - 1
         self.factor = np.ascontiguousarray(sla.cholesky_banded(ab, lower=True, check_finite=False))
+        self.unit = unit_form(self.factor)
 
     def solve(self, b):
         """x with A x = b, for b of shape (n,) or (n, m)."""
-        if _compiled is None:
-            return self.solve_lapack(b)
         x = np.array(b, dtype=float, order="C", copy=True)
         if x.ndim == 1:
-            return _compiled_vector(self.factor, x)
-        return _compiled(self.factor, x.reshape(x.shape[0], -1)).reshape(x.shape)
+            return _compiled_vector(self.unit, x)
+        return _compiled(self.unit, x.reshape(x.shape[0], -1)).reshape(x.shape)
 
     def solve_lapack(self, b):
         """The same solve by LAPACK pbtrs (a second, independent implementation)."""

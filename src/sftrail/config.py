@@ -31,10 +31,20 @@ class ConfigError(ValueError):
         super().__init__(f"{parameter}={value!r}: {allowed}")
 
 
+# libyaml's parser where PyYAML was built with it (ten times faster on the defaults, the same
+# values: the resolver and constructor are PyYAML's own in both)
+_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+def parse_yaml(text: str):
+    """``yaml.safe_load`` of ``text``, by libyaml when available."""
+    return yaml.load(text, Loader=_LOADER)
+
+
 def default_config() -> dict:
     """The packaged defaults (the paper's Table 1 and the notes' choices), as a fresh dict."""
     text = resources.files("sftrail").joinpath("data/config.yaml").read_text()
-    cfg = yaml.safe_load(text)
+    cfg = parse_yaml(text)
     cfg.pop(STUDY_SECTION, None)
     return cfg
 
@@ -62,7 +72,7 @@ def load_config(path: str | Path | None = None, overrides: list[str] | None = No
     cfg = default_config()
     if path is not None:
         try:
-            user = yaml.safe_load(Path(path).read_text()) or {}
+            user = parse_yaml(Path(path).read_text()) or {}
         except OSError as exc:
             raise ConfigError("--config", str(path), f"cannot be read ({exc.strerror})") from None
         except yaml.YAMLError as exc:
@@ -90,7 +100,7 @@ def set_value(cfg: dict, assignment: str) -> None:
             raise ConfigError("--set " + name, raw, "unknown key; allowed here: " + allowed)
         if depth == len(parts) - 1:
             try:
-                value = yaml.safe_load(raw)
+                value = parse_yaml(raw)
             except yaml.YAMLError:
                 raise ConfigError("--set " + key, raw, "is not a valid value") from None
             if isinstance(node[part], dict) and not isinstance(value, dict):

@@ -17,14 +17,14 @@ NOT_CONVERGED = -1
 @njit(cache=True, nogil=True, inline="always")
 def hertz(delta, hertz_constant):
     """Contact force (N, compression positive) of an indentation delta (m); G in m N^(-2/3)."""
-    d = max(delta, 0.0)
-    return (d / hertz_constant) ** 1.5
+    x = max(delta, 0.0) / hertz_constant
+    return x * np.sqrt(x)       # x^(3/2) by one square root: pow costs several times more
 
 
 @njit(cache=True, nogil=True, inline="always")
 def hertz_slope(delta, hertz_constant):
-    """dF/d(delta), N/m: 3/2 delta^(1/2) / G^(3/2), zero out of contact."""
-    return 1.5 * np.sqrt(max(delta, 0.0)) / hertz_constant ** 1.5
+    """dF/d(delta), N/m: 3/2 delta^(1/2) / G^(3/2) = 3/2 (delta / G)^(1/2) / G, zero out of contact."""
+    return 1.5 * np.sqrt(max(delta, 0.0) / hertz_constant) / hertz_constant
 
 
 @njit(cache=True, nogil=True)

@@ -585,11 +585,11 @@ def passage(model: Model, exc: Excitation, log=None) -> FastRun:
     rec.max_sft[:] = np.abs(rec.sft[0])
     steps = Steps(n_steps, dt, nm.coefficients(), stride, speed, offsets.astype(float), float(wave_t0),
                   float(wave_step), substeps, t_newmark)
-    window = Window(w_chol.factor, band, reach, _csr(win.mass), _csr(win.damping), win.rail_rows.astype(np.int64),
+    window = Window(w_chol.unit, band, reach, _csr(win.mass), _csr(win.damping), win.rail_rows.astype(np.int64),
                     win.ballast_rows.astype(np.int64), win.shift_source.astype(np.int64), float(win.mesh.element_length),
                     float(s), float(fast.track_margin), float(model.track.subgrade_stiffness),
                     float(model.track.subgrade_damping), u_w, np.zeros(win.n), np.zeros(win.n), np.array([x_window0]))
-    tube = Tube(has_tube, t_chol.factor, t_parts[0], t_parts[1], t_parts[2], float(t_element), int(t_elements),
+    tube = Tube(has_tube, t_chol.unit, t_parts[0], t_parts[1], t_parts[2], float(t_element), int(t_elements),
                 t_row.astype(np.int64), u_t.astype(float), np.zeros_like(u_t), np.zeros_like(u_t),
                 f_static.astype(float), np.ascontiguousarray(wave_u), np.ascontiguousarray(wave_v),
                 point_rows.astype(np.int64), np.ascontiguousarray(point_w), np.ascontiguousarray(wave_pu),

@@ -33,15 +33,19 @@ def profile_value(x, values, spacing, fade_length):
     """The profile (m, rail top raised positive) at x (m): the periodic samples ``values`` every
     ``spacing`` interpolated linearly, times the raised-cosine fade-in over ``fade_length`` after
     the entrance (nothing before it). The one implementation both solvers use."""
-    period = spacing * values.size
+    n = values.size
+    period = spacing * n
     s = (x % period) / spacing
     i = int(s)
     f = s - i
-    n = values.size
-    r = (1.0 - f) * values[i % n] + f * values[(i + 1) % n]
+    i = i - n if i >= n else i     # the same as i % n for 0 <= i <= n, without a division
+    j = i + 1 if i + 1 < n else 0
+    r = (1.0 - f) * values[i] + f * values[j]
     if fade_length <= 0.0:
         return r if x >= 0.0 else 0.0
-    z = min(max(x / fade_length, 0.0), 1.0)
+    if x >= fade_length:           # past the fade-in: 0.5 (1 - cos(pi)) is exactly 1
+        return r
+    z = max(x / fade_length, 0.0)
     return 0.5 * (1.0 - np.cos(np.pi * z)) * r
 
 
