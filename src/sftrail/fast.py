@@ -60,20 +60,30 @@ class FastRun:
     wall_time: float
 
 
-def _csr(a: sp.spmatrix):
-    a = sp.csr_matrix(a)
-    a.sort_indices()
-    return a.indptr.astype(np.int64), a.indices.astype(np.int64), a.data.astype(float)
+def _diagonals(a: sp.spmatrix) -> tuple[np.ndarray, np.ndarray]:
+    """A banded matrix by its nonzero diagonals: (offsets d, values (n_d, n)) with values[k, i] =
+    A[i, i + d_k] (zero off the matrix). A product by diagonals runs over contiguous rows (it
+    vectorises), where compressed rows gather through an index per entry; diagonals that are
+    zero throughout (most of the window's damping) cost nothing."""
+    coo = sp.coo_matrix(a)
+    offsets = np.unique(coo.col - coo.row).astype(np.int64) if coo.nnz else np.zeros(1, dtype=np.int64)
+    values = np.zeros((offsets.size, a.shape[0]))
+    np.add.at(values, (np.searchsorted(offsets, coo.col - coo.row), coo.row), coo.data)
+    return offsets, values
 
 
 @njit(cache=True, nogil=True)
-def _csr_axpy(indptr, indices, data, x, out, scale):
-    """out += scale * A x."""
-    for i in range(out.size):
-        acc = 0.0
-        for p in range(indptr[i], indptr[i + 1]):
-            acc += data[p] * x[indices[p]]
-        out[i] += scale * acc
+def _band_axpy(diagonals, x, out, scale):
+    """out += scale * A x, A by diagonals (``_diagonals``)."""
+    offsets, values = diagonals
+    n = out.size
+    for k in range(offsets.size):
+        d = offsets[k]
+        lo, hi = max(0, -d), min(n, n - d)
+        # slices indexed from 0: the index is known non-negative, so no wraparound test per entry
+        row, xs, ys = values[k, lo:hi], x[lo + d:hi + d], out[lo:hi]
+        for i in range(hi - lo):
+            ys[i] += scale * row[i] * xs[i]
 
 
 @njit(cache=True, nogil=True)
@@ -144,9 +154,9 @@ def _tube_step(s, tube, step, f_acc, f_prev, f_last, u1, v1, a1, rhs, hm, hc, po
         hm[i] = tn[2] * tube.v[i] + tn[3] * tube.a[i]
         hc[i] = tn[4] * tube.v[i] + tn[5] * tube.a[i]
         rhs[i] = f_last[i] + 1.5 * (f_last[i] - f_prev[i])
-    _csr_axpy(tube.stiffness[0], tube.stiffness[1], tube.stiffness[2], tube.u, rhs, -1.0)
-    _csr_axpy(tube.mass[0], tube.mass[1], tube.mass[2], hm, rhs, 1.0)
-    _csr_axpy(tube.damping[0], tube.damping[1], tube.damping[2], hc, rhs, 1.0)
+    _band_axpy(tube.stiffness, tube.u, rhs, -1.0)
+    _band_axpy(tube.mass, hm, rhs, 1.0)
+    _band_axpy(tube.damping, hc, rhs, 1.0)
     _band_solve(tube.factor, rhs)
     for i in range(nt):   # incremental form: the step's displacement increment from zero
         u1[i] = tube.u[i] + rhs[i]
@@ -196,8 +206,8 @@ def _free_window(s, win, hm, hc, rhs):
         hm[i] = nm[0] * win.u[i] + nm[2] * win.v[i] + nm[3] * win.a[i]
         hc[i] = nm[1] * win.u[i] + nm[4] * win.v[i] + nm[5] * win.a[i]
         rhs[i] = 0.0
-    _csr_axpy(win.mass[0], win.mass[1], win.mass[2], hm, rhs, 1.0)
-    _csr_axpy(win.damping[0], win.damping[1], win.damping[2], hc, rhs, 1.0)
+    _band_axpy(win.mass, hm, rhs, 1.0)
+    _band_axpy(win.damping, hc, rhs, 1.0)
     _band_solve(win.factor, rhs)
 
 
@@ -281,8 +291,10 @@ def _finish_window(s, win, rows, wts, p, rhs):
             if r < 0:
                 continue
             scale = p[i] * wts[i, a]
-            for k in range(max(0, r - reach), min(nw, r + reach + 1)):
-                rhs[k] -= scale * band[r, k - r + reach]
+            lo, hi = max(0, r - reach), min(nw, r + reach + 1)
+            seg, column = rhs[lo:hi], band[r, lo - r + reach:hi - r + reach]
+            for k in range(hi - lo):    # indices from 0: no wraparound test, the loop vectorises
+                seg[k] -= scale * column[k]
     for k in range(nw):
         win.v[k], win.a[k] = end_of_step(s.newmark, win.u[k], win.v[k], win.a[k], rhs[k])
         win.u[k] = rhs[k]
@@ -542,7 +554,7 @@ def passage(model: Model, exc: Excitation, log=None) -> FastRun:
         wave_u, wave_v = waves.displacement(np.arange(system.n), model.run.pre_run + grid)
         point_rows, point_w = system.interpolation(points)
         wave_pu, wave_pv = waves.displacement(system.operator(points), model.run.pre_run + grid)
-        t_parts = (_csr(system.stiffness), _csr(system.mass), _csr(c_total))
+        t_parts = (_diagonals(system.stiffness), _diagonals(system.mass), _diagonals(c_total))
         t_row, t_element, t_elements = system.row, system.mesh.element_length, system.mesh.n_elements
         base0 = np.zeros(w_count)
         for i in range(w_count):
@@ -555,8 +567,7 @@ def passage(model: Model, exc: Excitation, log=None) -> FastRun:
         system, waves = None, None
         f_static = u_t = np.zeros(1)
         t_chol = BandedCholesky(sp.identity(1, format="csr"))
-        empty = (np.zeros(2, dtype=np.int64), np.zeros(1, dtype=np.int64), np.zeros(1))
-        t_parts = (empty, empty, empty)
+        t_parts = ((np.zeros(1, dtype=np.int64), np.zeros((1, 1))),) * 3
         t_row, t_element, t_elements = -np.ones(2, dtype=np.int64), 1.0, 1
         wave_u = wave_v = np.zeros((1, 2))
         point_rows, point_w = np.zeros((points.size, 4), dtype=np.int64), np.zeros((points.size, 4))
@@ -585,7 +596,7 @@ def passage(model: Model, exc: Excitation, log=None) -> FastRun:
     rec.max_sft[:] = np.abs(rec.sft[0])
     steps = Steps(n_steps, dt, nm.coefficients(), stride, speed, offsets.astype(float), float(wave_t0),
                   float(wave_step), substeps, t_newmark)
-    window = Window(w_chol.unit, band, reach, _csr(win.mass), _csr(win.damping), win.rail_rows.astype(np.int64),
+    window = Window(w_chol.unit, band, reach, _diagonals(win.mass), _diagonals(win.damping), win.rail_rows.astype(np.int64),
                     win.ballast_rows.astype(np.int64), win.shift_source.astype(np.int64), float(win.mesh.element_length),
                     float(s), float(fast.track_margin), float(model.track.subgrade_stiffness),
                     float(model.track.subgrade_damping), u_w, np.zeros(win.n), np.zeros(win.n), np.array([x_window0]))
@@ -670,7 +681,7 @@ def run(model: Model, exc: Excitation, log=None) -> Solution:
 # froze at compile time (vehicle.N_DOF, vehicle.WHEELSETS). So this module's caches are
 # dropped whenever any of these modules' source changes.
 PARTS = (banded, beam, contact, irregularity, newmark, vehicle)
-_CACHED = (_csr_axpy, _tube_weights, _cubic_in_time, _inverse, _tube_step, _wheel_weights, _free_window,
+_CACHED = (_band_axpy, _tube_weights, _cubic_in_time, _inverse, _tube_step, _wheel_weights, _free_window,
            _free_vehicle, _contact_problem, _finish_window, _finish_vehicle, _subgrade_forces, _move_window, _kernel)
 STAMP = "fast-parts.sha256"
 
