@@ -2,6 +2,7 @@
 
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -189,3 +190,22 @@ def test_configs_parse_the_same_by_libyaml_and_by_pure_python():
         assert parse_yaml(text) == yaml.load(text, Loader=yaml.SafeLoader), path.name
     for raw in ("1.0e-6", "1e-6", "[25, 50]", "{a: 1}", "yes", ".inf", "0.5"):
         assert parse_yaml(raw) == yaml.load(raw, Loader=yaml.SafeLoader)
+
+
+def test_compile_runs_every_compiled_path_and_records_it(tmp_path):
+    """``sftrail compile``: the tiny case through each compiled path, and a JSON stamp of what
+    compiled it where (the workflow's compile job); its sources are the modules with numba code."""
+    import json
+
+    from sftrail import warmup
+
+    stamp = tmp_path / "compiled.json"
+    proc = run_cli("compile", "-o", str(stamp))
+    assert proc.returncode == 0, proc.stderr
+    info = json.loads(stamp.read_text())
+    assert info["sftrail_version"] == sftrail.__version__ and info["seconds"] > 0
+    assert "passage on the tube" in proc.stderr and "land track" in proc.stderr
+    with_numba = {p.stem for p in warmup.sources()}
+    package = Path(sftrail.__file__).parent
+    assert with_numba == {p.stem for p in package.glob("*.py") if "@njit" in p.read_text() or "njit(" in p.read_text()}
+    assert list(tmp_path.iterdir()) == [stamp]

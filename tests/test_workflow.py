@@ -82,6 +82,18 @@ def test_second_run_does_nothing(study):
     assert planned(snakemake(study, "-n")) == {}
 
 
+def test_the_solvers_are_compiled_once_before_the_jobs(study):
+    """One compile job before every job that runs sftrail's compiled code, which depend on its
+    stamp's existence only: compiling again (after an edit of a compiled module Snakemake reruns
+    the compile job) reruns none of them."""
+    stamp = study / "results" / "config" / "compiled.json"
+    info = json.loads(stamp.read_text())
+    assert {"sftrail_version", "numba_version", "cpu", "seconds"} <= set(info)
+    runs = sorted((study / "results" / "runs").rglob("*.nc"))
+    assert runs and min(r.stat().st_mtime for r in runs) >= stamp.stat().st_mtime
+    assert planned(snakemake(study, "-n", "--forcerun", "compile")) == {"compile": 1}
+
+
 def test_report(study):
     out = study / "results/report.html"
     snakemake(study, "--report", str(out))

@@ -1,4 +1,4 @@
-"""Command line: ``sftrail simulate | modes | waves | spectral | maxima | design`` (also ``python -m sftrail``).
+"""Command line: ``sftrail simulate | modes | waves | spectral | maxima | design | compile`` (also ``python -m sftrail``).
 
 Options map onto configuration keys (speeds in km/h and angles in degrees here, SI inside).
 Every value is checked before any computation; a bad one stops the command with exit code 2
@@ -108,6 +108,10 @@ def parser() -> Parser:
     d.add_argument("--spacings", required=True, help="m, mooring spacings: a,b,c or start:stop:step (stop included)")
     d.add_argument("--periods", required=True, help="s, JONSWAP peak periods: a,b,c or start:stop:step")
     d.add_argument("--limit", required=True, help="m, allowed standard deviation of the tube displacement")
+
+    c = sub.add_parser("compile", help="compile the solvers' compiled code once (before a study's jobs fan out)")
+    c.add_argument("-o", "--output", help="JSON file recording what was compiled (versions, CPU, seconds)")
+    c.add_argument("-q", "--quiet", action="store_true", help="no progress messages")
 
     w = sub.add_parser("waves", help="a wave elevation record and its spectrum to NetCDF")
     _common(w)
@@ -250,6 +254,13 @@ def main(argv=None) -> int:
 
     args = parser().parse_args(argv)
     log = None if args.quiet else (lambda msg: print(f"sftrail: {msg}", file=sys.stderr, flush=True))
+    if args.command == "compile":
+        from . import warmup
+
+        info = warmup.compile_all(log)
+        if args.output:
+            warmup.write_stamp(info, args.output)
+        return 0
     try:
         model = resolve(args)
         if args.command == "modes":

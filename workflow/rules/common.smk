@@ -132,6 +132,7 @@ def figure_path(name):
 
 SPECTRAL = "results/spectral/{sea}_h{heading}_m{mooring_spacing}_d{depth}.nc"
 DESIGN = "results/design/{sea}_d{depth}.nc"
+COMPILED = "results/config/compiled.json"   # sftrail compile: the solvers compiled once, first
 MAXIMA = "results/maxima/{sea}/h{heading}_v{speed}_m{mooring_spacing}_d{depth}{variant}.nc"
 
 

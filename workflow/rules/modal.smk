@@ -4,6 +4,7 @@
 rule modes:
     input:
         model=rules.model_config.output[0],
+        compiled=ancient(COMPILED),
     output:
         "results/modes/m{mooring_spacing}_{state}.nc",
     params:

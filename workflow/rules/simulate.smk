@@ -1,4 +1,20 @@
-"""One job per Monte Carlo simulation, plus the resolved model every job reads."""
+"""One job per Monte Carlo simulation, plus the resolved model every job reads and the one
+compilation of the solvers' compiled code that every job of sftrail loads."""
+
+from sftrail import warmup
+
+
+rule compile:
+    input:
+        warmup.sources(),
+    output:
+        COMPILED,
+    log:
+        "results/logs/compile.log",
+    benchmark:
+        "results/benchmarks/compile.tsv"
+    shell:
+        "sftrail compile -o {output:q} > {log:q} 2>&1"
 
 
 rule model_config:
@@ -22,6 +38,7 @@ def overrides(wildcards):
 rule simulate:
     input:
         model=rules.model_config.output[0],
+        compiled=ancient(COMPILED),
     output:
         RUN + ".nc",
     params:
@@ -40,6 +57,7 @@ rule simulate:
 rule waves:
     input:
         model=rules.model_config.output[0],
+        compiled=ancient(COMPILED),
     output:
         "results/waves/{sea}_seed{seed}.nc",
     params:
@@ -56,6 +74,7 @@ rule waves:
 rule velocity:
     input:
         model=rules.model_config.output[0],
+        compiled=ancient(COMPILED),
     output:
         "results/waves/velocity_{sea}_h{heading}.nc",
     params:
@@ -74,6 +93,7 @@ rule velocity:
 rule spectral:
     input:
         model=rules.model_config.output[0],
+        compiled=ancient(COMPILED),
     output:
         SPECTRAL,
     log:
@@ -89,6 +109,7 @@ rule spectral:
 rule maxima:
     input:
         model=rules.model_config.output[0],
+        compiled=ancient(COMPILED),
     output:
         MAXIMA,
     params:
@@ -114,6 +135,7 @@ def _range(spec):
 rule design:
     input:
         model=rules.model_config.output[0],
+        compiled=ancient(COMPILED),
     output:
         report(DESIGN, caption="../report/design.rst", category="Design charts"),
     params:
