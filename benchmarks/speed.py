@@ -160,7 +160,7 @@ def main() -> int:
                                                                         y["largest_safe_spacing"][:], equal_nan=True))
         rows.append(row)
     for row in rows:
-        print(json.dumps({k: (round(v, 4) if isinstance(v, float) else v) for k, v in row.items()}))
+        print(json.dumps({k: (float(f"{v:.4g}") if isinstance(v, float) else v) for k, v in row.items()}))
     if a.json:
         Path(a.json).write_text(json.dumps(rows, indent=1))
     return 0
