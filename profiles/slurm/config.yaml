@@ -19,9 +19,10 @@ seconds-between-status-checks: 20  # s between rounds of status queries (one squ
 # slurm-status-command: squeue
 # slurm-no-account: true
 
-# Resources from the benchmarks of the paper's study (results/benchmarks/, 2-core AMD EPYC VM):
-# simulation median 3.4 s, at most 5.8 s and 216 MB; design chart 108-135 s, 152 MB; figure
-# at most 8 s, 224 MB; aggregate of 192 runs 11 s, 305 MB (the factorial's 4,320: more);
+# Resources from the benchmarks of the paper's study (results/benchmarks/, 2-core VM):
+# simulation median 1.7 s (3.4 s before the faster step loop), at most 5.8 s and 220 MB; design
+# chart 8 s (108-135 s before the compiled harmonic solve), 225 MB; figure at most 8 s, 224 MB;
+# compile (the first job) 16 s; aggregate of 192 runs 11 s, 305 MB (the factorial's 4,320: more);
 # modes, waves, spectral 1-3 s, < 190 MB. Requests are about three times the measured peaks,
 # runtimes (minutes) generous enough for a slow or shared node.
 default-resources:
@@ -35,9 +36,9 @@ set-resources:
   simulate:                      # per simulation (a group adds up the runtimes, see below)
     mem_mb: 700
     runtime: 1
-  design:                        # one chart: 25 spacings x 23 peak periods
+  design:                        # one chart: 25 spacings x 24 peak periods
     mem_mb: 1000
-    runtime: 30
+    runtime: 10
   aggregate:                     # the factorial's aggregate reads 4,320 files
     mem_mb: 4000
     runtime: 30
