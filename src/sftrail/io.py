@@ -100,20 +100,29 @@ def write(ds, path: str | Path, compression_level: int = 4) -> Path:
     plots), everything else at full precision; arrays are zlib-compressed.
     """
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".part", dir=path.parent)
-    os.close(fd)
-    try:
+    with atomic_file(path) as tmp:
         if isinstance(ds, Dataset):
             _write_netcdf4(ds, tmp, compression_level)
         else:
             _write_xarray(ds, tmp, compression_level)
+    return path
+
+
+@contextlib.contextmanager
+def atomic_file(path: str | Path):
+    """A temporary file's name beside ``path``, renamed to ``path`` when the block ends without
+    an exception and removed when it raises: no partial file ever has the real name."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".part", dir=path.parent)
+    os.close(fd)
+    try:
+        yield tmp
         os.replace(tmp, path)
     except BaseException:
         with contextlib.suppress(OSError):
             os.unlink(tmp)
         raise
-    return path
 
 
 def _is_series(name: str, dims, dtype) -> bool:

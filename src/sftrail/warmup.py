@@ -12,13 +12,12 @@ a cold cache is compiled on demand by whichever job comes first, as without it.
 from __future__ import annotations
 
 import json
-import os
 import platform
-import tempfile
 import time
 from pathlib import Path
 
 from . import __version__
+from .io import atomic_file
 
 # the modules that hold compiled (numba) functions: the workflow's compile job depends on them
 COMPILED_MODULES = ("banded", "beam", "contact", "fast", "hydrodynamics", "irregularity", "newmark")
@@ -60,15 +59,7 @@ def compile_all(log=None) -> dict:
 
 def write_stamp(info: dict, path: str | Path) -> Path:
     """The compile job's output: what was compiled, as JSON, written atomically."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".part", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w") as handle:
-            json.dump(info, handle, indent=1, sort_keys=True)
-            handle.write("\n")
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return path
+    with atomic_file(path) as tmp, open(tmp, "w") as handle:
+        json.dump(info, handle, indent=1, sort_keys=True)
+        handle.write("\n")
+    return Path(path)
