@@ -14,10 +14,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import frequency_response, hydrodynamics
+from . import frequency_response
 from .excitation import excitation
 from .params import Model
-from .structure import TUBE_SHARE
 
 
 @dataclass(frozen=True)
@@ -77,15 +76,12 @@ def chart(model: Model, spacings, periods, limit: float, log=None) -> DesignChar
         systems.append(frequency_response.tube_system(case, element))
         first[i] = frequency_response.modes(systems[i], 1, wet=True)[0][0]
     # the mesh does not depend on the spacing: one sea's element integrals serve every spacing
-    mesh, t = systems[0].mesh, model.tunnel
-    ci = hydrodynamics.inertia_force_coefficient(model.hydro.added_mass_coefficient, model.sea.water_density,
-                                                 t.outer_diameter)
+    mesh = systems[0].mesh
     nodes = mesh.nodes[1:-1]
     for j, tp in enumerate(periods):
         sea = dataclasses.replace(model.sea, period=float(tp))
         loads = excitation(dataclasses.replace(model, sea=sea)).loads
-        nodal = hydrodynamics.nodal_loads(loads, 0.0, mesh.element_length, mesh.n_elements, ci, t.depth,
-                                          t.water_depth, share=TUBE_SHARE)
+        nodal = frequency_response.tube_loads(model, mesh, loads)
         for i, (case, system) in enumerate(zip(cases, systems)):
             std = frequency_response.response_moments(dataclasses.replace(case, sea=sea), system, loads, nodes,
                                                       nodal=nodal).displacement_std

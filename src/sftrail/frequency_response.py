@@ -191,6 +191,15 @@ class WaveResponse:
         return u, v
 
 
+def tube_loads(model: Model, mesh: tube.TubeMesh, loads: WaveField) -> hydrodynamics.NodalLoads:
+    """The sea's element integrals (Eq. 7c) on the tube mesh, the modelled share of the tube."""
+    t = model.tunnel
+    ci = hydrodynamics.inertia_force_coefficient(model.hydro.added_mass_coefficient, model.sea.water_density,
+                                                 t.outer_diameter)
+    return hydrodynamics.nodal_loads(loads, 0.0, mesh.element_length, mesh.n_elements, ci, t.depth, t.water_depth,
+                                     share=TUBE_SHARE)
+
+
 def wave_response(model: Model, system: TubeSystem, loads: WaveField, log=None,
                   stationary: bool = False, nodal: hydrodynamics.NodalLoads | None = None) -> WaveResponse:
     """Steady tube response to ``loads`` with the drag linearisation iterated (Eq. 4).
@@ -198,20 +207,15 @@ def wave_response(model: Model, system: TubeSystem, loads: WaveField, log=None,
     The relative-velocity statistics of each pass are those of the second half of the pre-run
     (as the time-domain reference measures them), or with ``stationary`` those of the stationary
     sea (the spectral value, for ``displacement_std``). ``nodal``: the element integrals of
-    ``loads`` on the system's mesh (hydrodynamics.nodal_loads), when the caller reuses them.
+    ``loads`` on the system's mesh (``tube_loads``), when the caller reuses them.
     """
-    t = model.tunnel
     n_el = system.mesh.n_elements
     if loads.size == 0:
         return WaveResponse(system, loads, np.zeros((system.n, 0), dtype=complex), np.zeros(n_el), 0, 0.0)
-    rho, d = model.sea.water_density, t.outer_diameter
-    ci = hydrodynamics.inertia_force_coefficient(model.hydro.added_mass_coefficient, rho, d)
-    mesh = system.mesh
     at_mid = system.midpoint_operator
     window = (0.5 * model.run.pre_run, model.run.pre_run)
     if nodal is None:
-        nodal = hydrodynamics.nodal_loads(loads, 0.0, mesh.element_length, n_el, ci, t.depth, t.water_depth,
-                                          share=TUBE_SHARE)
+        nodal = tube_loads(model, system.mesh, loads)
 
     def respond(b):
         return steady_response(system, system.damping_band(b), nodal.at(b, system.row), loads.omega)
