@@ -90,9 +90,14 @@ irregularity:
   spectra:                       # German high-speed spectrum (Zhai), one-sided in rad/m
     german-low: {roughness: 4.032e-7, cutoff_high: 0.8246, cutoff_low: 0.0206}
     german-high: {roughness: 1.080e-6, cutoff_high: 0.8246, cutoff_low: 0.0206}
-  wavelength_min: 1.0            # m
-  wavelength_max: 120.0          # m
-  repeat_length: 4096.0          # m, 1/wavenumber step: one grid for every case
+  band_in: space                 # space: the band below in wavelengths, a property of the track (docs/model.md);
+                                 # time: in frequencies met by the train, its wavelengths v/f (the paper's time history)
+  wavelength_min: 1.0            # m, band_in space
+  wavelength_max: 120.0          # m, band_in space
+  repeat_length: 4096.0          # m, band_in space: 1/wavenumber step, one grid for every case
+  frequency_min: 0.46296296296296297   # Hz, band_in time: the longest wavelength v/f_min (120 m at 200 km/h)
+  frequency_max: 55.55555555555556     # Hz, band_in time: the shortest wavelength v/f_max (1 m at 200 km/h)
+  repeat_period: 73.728                # s, band_in time: grid 1/T Hz, repeats every v T (4096 m at 200 km/h)
   fade_in_length: 10.0           # m, raised-cosine fade-in after the tunnel entrance
   harmonic: {amplitude: 1.0e-4, wavelength: 5.0}      # m, m: r(x) = a cos(2 pi x / wavelength)
   defect: {amplitude: -1.0e-3, length: 1.0, position: 100.0}   # m (bump > 0, dip < 0), m, m from the entrance
@@ -171,7 +176,7 @@ study:
   paper:        # `snakemake --cores 2 paper`: the paper's statements against the study (docs/paper-comparison.md)
     statements: config/statements.yaml
     readings: [default, band-305m, jonswap-printed-rad, jonswap-printed-hz, suspension-per-wheelset, depth-to-crown,
-               rayleigh-f1-10f1]      # of study.readings, evaluated in this order
+               rayleigh-f1-10f1, band-in-time, band-in-time-305m, band-in-time-per-wheelset]   # of study.readings, in this order
   readings:     # readings of what the paper leaves open: model overrides; the sets the statements read
                 # are rerun under each, and every statement evaluated (docs/paper-comparison.md)
     default: {}                                             # the model as configured (docs/model.md)
@@ -181,6 +186,9 @@ study:
     suspension-per-wheelset: {vehicle.suspension_per: wheelset}   # Table 1's k, c per wheelset / bogie
     depth-to-crown: {tunnel.depth_reference: crown}         # depth measured to the tube's crown, not its axis
     rayleigh-f1-10f1: {tunnel.damping_frequency_ratio: 10.0}      # Rayleigh anchors f1 and 10 f1, not 2 f1
+    band-in-time: {irregularity.band_in: time}              # the band fixed in time frequency: 1-120 m at 200 km/h, v/f at v
+    band-in-time-305m: {irregularity.band_in: time, irregularity.frequency_min: 0.182149362477}   # ... to 305 m at 200 km/h
+    band-in-time-per-wheelset: {irregularity.band_in: time, vehicle.suspension_per: wheelset}    # ... and Table 1 per wheelset
   design:       # design charts in the frequency domain (no seeds): results/design/<sea>_d<depth>.nc
     heading: 90                                     # deg, beam sea
     mooring_spacing: {start: 10, stop: 250, step: 10}   # m

@@ -37,4 +37,4 @@ study:
   history_point: 100.0
   paper:        # the default and one other reading: the readings matrix end to end, quickly
     statements: config/statements.yaml
-    readings: [default, depth-to-crown]
+    readings: [default, band-in-time]

@@ -104,6 +104,9 @@ BAD = [
     (["--set", "train.car_spacing=15"], "train.car_spacing"),
     (["--cars", "2", "--set", "train.carbody_masses=[40000]"], "train.carbody_masses"),
     (["--set", "train.coupling=glued"], "train.coupling"),
+    (["--set", "irregularity.band_in=wavenumber"], "irregularity.band_in"),
+    (["--set", "irregularity.band_in=time", "--set", "irregularity.frequency_max=0.1"], "irregularity.frequency_max"),
+    (["--set", "irregularity.band_in=time", "--set", "irregularity.repeat_period=1"], "irregularity.repeat_period"),
     (["-o", "."], "-o"),                                               # a directory, not a file
     (["-o", "/dev/null"], "-o"),                                       # a device: a rename would replace it
 ]

@@ -131,6 +131,12 @@ def test_slow_vehicle_gives_hetenyi_deflection(tmp_path, solver):
     assert np.max(np.abs(w - expected)) < 0.03 * np.abs(expected).max()
 
 
+def test_a_depth_to_the_crown_puts_the_axis_half_a_diameter_deeper():
+    crown = model("tunnel.depth=40", "tunnel.depth_reference=crown").tunnel
+    assert crown.depth == 40.0 + 23.0 / 2 and crown.nominal_depth == 40.0     # Table 1: D = 23 m
+    assert model("tunnel.depth=40").tunnel.depth == 40.0
+
+
 def test_rayleigh_coefficients_give_the_ratio_at_both_anchors():
     alpha, beta = tube.rayleigh_coefficients(0.025, 0.2, 0.4)
     for f in (0.2, 0.4):

@@ -299,13 +299,21 @@ def test_the_paper_target_builds_the_statements_and_the_readings_matrix(study):
     assert set(table["verdict"]) <= set(statements.VERDICTS)
     assert (table["lower"] <= table["value"] + 1e-12).all() and (table["value"] <= table["upper"] + 1e-12).all()
     readings = pd.read_csv(paper / "readings.csv")
-    assert sorted(set(readings["reading"])) == ["default", "depth-to-crown"]
+    assert sorted(set(readings["reading"])) == ["band-in-time", "default"]
     assert len(readings) == 2 * len(listed)
-    crown = readings[readings["reading"] == "depth-to-crown"]
-    assert json.loads(crown["overrides"].iloc[0]) == {"tunnel.depth_reference": "crown"}
-    run = study / "results/runs/rough/h90_v320_m100_d40/tunnel.depth_reference=crown/seed0.nc"
-    with xr.open_dataset(run) as ds:
-        assert ds.attrs["param.tunnel.depth"] == 40.0 + 11.5 and ds.attrs["factor_depth_m"] == 40.0
+    in_time = readings[readings["reading"] == "band-in-time"]
+    assert json.loads(in_time["overrides"].iloc[0]) == {"irregularity.band_in": "time"}
+    # the band fixed in time: 1.6-192 m at 320 km/h; at 200 km/h the default run, bit for bit
+    runs = study / "results/runs"
+    with xr.open_dataset(runs / "rough/h90_v320_m100_d40/irregularity.band_in=time/seed0.nc") as ds:
+        assert ds.attrs["param.irregularity.band_in"] == "time"
+        assert (ds.attrs["param.irregularity.wavelength_min"], ds.attrs["param.irregularity.wavelength_max"]) == \
+            pytest.approx((1.6, 192.0), rel=1e-12)
+    with xr.open_dataset(runs / "operational/h90_v200_m100_d60/irregularity.band_in=time/seed1.nc") as in_time, \
+            xr.open_dataset(runs / "operational/h90_v200_m100_d60/seed1.nc") as in_space:
+        assert in_time.attrs["param.irregularity.band_in"] == "time"
+        for name, values in in_space.data_vars.items():
+            np.testing.assert_array_equal(in_time[name].values, values.values, err_msg=name)
     page = (paper / "statements.md").read_text()
     assert "reproduced" in page and listed[0].id in page
     for name in ("statements.png", "readings.png"):
@@ -314,6 +322,12 @@ def test_the_paper_target_builds_the_statements_and_the_readings_matrix(study):
     out = study / "results/report_paper.html"
     snakemake(study, "--report", str(out), "paper")
     assert "The paper, statement by statement" in out.read_text()
+    # Figs. 16-18 under the reading (config/band-in-time.yaml): its runs are the reading's
+    in_time = yaml.safe_load((ROOT / "config/band-in-time.yaml").read_text())
+    assert "simulate" not in planned(snakemake(study, "-n", "band_in_time", extra=in_time))
+    snakemake(study, "band_in_time", extra=in_time)
+    for name in in_time["study"]["figures"]:
+        assert (study / f"results/figures/{name}.png").stat().st_size > 10_000, name
 
 
 def test_adding_a_seed_runs_only_the_new_jobs(study):

@@ -6,6 +6,14 @@ one-sided in the spatial angular frequency Omega (rad/m): the variance of the pr
 integral of S over the sampled band 2 pi / wavelength_max <= Omega <= 2 pi / wavelength_min.
 The harmonic is r(x) = a cos(2 pi x / lambda); the defect a raised cosine of height a (a bump
 for a > 0, a dip for a < 0) over [x0, x0 + l]. Every profile fades in after the entrance.
+
+The band is fixed in space (``irregularity.band_in: space``, the default: wavelengths, a property
+of the track) or in time (``time``: temporal frequencies f_min..f_max on a grid 1/T, the paper's
+"time history ... by inverting S_z through inverse FFT"): a train at speed v then meets the
+wavelengths v/f_max..v/f_min on a grid that repeats every v T (``params.time_band``: a model's
+band is the one met at its run's speed), and the spectrum in time is S_t(f) = S(Omega) 2 pi / v at Omega = 2 pi f / v (``time_spectrum``). The profile stays a
+function of position either way, and component k lies at the time frequency k / T at every
+speed, so a seed's phases belong to the same time frequencies at every speed.
 """
 
 from __future__ import annotations
@@ -26,6 +34,14 @@ def german_spectrum(omega, roughness: float, cutoff_high: float, cutoff_low: flo
     """German spectrum S(Omega), m^2/(rad/m), Omega in rad/m (Eq. 18)."""
     w2 = np.asarray(omega, dtype=float) ** 2
     return roughness * cutoff_high**2 / ((w2 + cutoff_low**2) * (w2 + cutoff_high**2))
+
+
+def time_spectrum(frequency, speed: float, roughness: float, cutoff_high: float, cutoff_low: float):
+    """The German spectrum met in time by a train at ``speed`` (m/s), m^2/Hz, at temporal
+    frequencies ``frequency`` (Hz): S_t(f) = S(Omega) d Omega / d f = S(2 pi f / v) 2 pi / v, so
+    that the integral over f equals that of S over Omega (Eq. 18)."""
+    scale = 2.0 * np.pi / speed
+    return german_spectrum(np.asarray(frequency, dtype=float) * scale, roughness, cutoff_high, cutoff_low) * scale
 
 
 @njit(cache=True, nogil=True, inline="always")

@@ -21,6 +21,7 @@ SPECTRUM_FORMS = ("dnv", "printed-hz", "printed-rad")   # waves.sea_spectrum
 DEPTH_REFERENCES = ("axis", "crown")                     # what tunnel.depth is measured to
 SUSPENSION_PER = ("side", "wheelset")                    # what Table 1's suspension values are per
 DETERMINISTIC_IRREGULARITIES = ("harmonic", "defect")
+IRREGULARITY_BANDS = ("space", "time")                  # what the irregularity's band is fixed in (time_band)
 COUPLINGS = ("independent", "coupled")                   # of neighbouring carbodies in a train
 MAX_CARS = 64
 
@@ -155,9 +156,10 @@ class Irregularity:
     roughness: float              # A_v, m2 rad/m
     cutoff_high: float            # Omega_c, rad/m
     cutoff_low: float             # Omega_r, rad/m
-    wavelength_min: float         # m
-    wavelength_max: float         # m
-    repeat_length: float          # m
+    band_in: str                  # 'space' or 'time': what the configured band is fixed in
+    wavelength_min: float         # m, at this run's speed when the band is fixed in time
+    wavelength_max: float         # m, likewise
+    repeat_length: float          # m, likewise
     fade_in_length: float         # m
     amplitude: float = 0.0        # m: harmonic amplitude, or defect height (bump > 0, dip < 0)
     wavelength: float = 0.0       # m: harmonic wavelength
@@ -423,6 +425,13 @@ def _contact(cfg):
     return Contact(hertz_constant=coefficient * radius ** exponent)
 
 
+def time_band(frequency_min: float, frequency_max: float, repeat_period: float, speed: float):
+    """The spatial band a train at ``speed`` (m/s) meets when the irregularity's band is fixed in
+    time (irregularity.py): (shortest wavelength v / f_max, longest v / f_min, repeat length
+    v T), m, from f_min and f_max (Hz) and the repeat period T (s; the frequency grid is 1/T)."""
+    return speed / frequency_max, speed / frequency_min, speed * repeat_period
+
+
 def _irregularity(cfg):
     spectra = lookup(cfg, "irregularity.spectra")
     name = choice(cfg, "irregularity.spectrum", list(spectra) + list(DETERMINISTIC_IRREGULARITIES) + ["none"])
@@ -440,18 +449,30 @@ def _irregularity(cfg):
         roughness = number(cfg, f"irregularity.spectra.{name}.roughness", minimum=0.0)
         high = number(cfg, f"irregularity.spectra.{name}.cutoff_high", positive=True)
         low = number(cfg, f"irregularity.spectra.{name}.cutoff_low", positive=True)
-    lmin = number(cfg, "irregularity.wavelength_min", positive=True)
-    lmax = number(cfg, "irregularity.wavelength_max", positive=True)
-    if lmax <= lmin:
-        raise ConfigError("irregularity.wavelength_max", lmax, f"must exceed irregularity.wavelength_min={lmin:g}")
-    repeat = number(cfg, "irregularity.repeat_length", positive=True)
-    if repeat < lmax:
-        raise ConfigError("irregularity.repeat_length", repeat, f"must be >= wavelength_max={lmax:g}")
+    band_in = choice(cfg, "irregularity.band_in", IRREGULARITY_BANDS)
+    if band_in == "space":
+        lmin = number(cfg, "irregularity.wavelength_min", positive=True)
+        lmax = number(cfg, "irregularity.wavelength_max", positive=True)
+        if lmax <= lmin:
+            raise ConfigError("irregularity.wavelength_max", lmax, f"must exceed irregularity.wavelength_min={lmin:g}")
+        repeat = number(cfg, "irregularity.repeat_length", positive=True)
+        if repeat < lmax:
+            raise ConfigError("irregularity.repeat_length", repeat, f"must be >= wavelength_max={lmax:g}")
+    else:
+        fmin = number(cfg, "irregularity.frequency_min", positive=True)
+        fmax = number(cfg, "irregularity.frequency_max", positive=True)
+        if fmax <= fmin:
+            raise ConfigError("irregularity.frequency_max", fmax, f"must exceed irregularity.frequency_min={fmin:g}")
+        period = number(cfg, "irregularity.repeat_period", positive=True)
+        if period * fmin < 1.0:
+            raise ConfigError("irregularity.repeat_period", period,
+                              f"must be >= 1 / frequency_min = {1.0 / fmin:g} s (the longest component's period)")
+        lmin, lmax, repeat = time_band(fmin, fmax, period, number(cfg, "run.speed", positive=True) * KMH)
     if name == "defect" and deterministic["defect_position"] + deterministic["defect_length"] >= repeat:
         raise ConfigError("irregularity.defect.position", deterministic["defect_position"],
                           f"the defect must end before irregularity.repeat_length={repeat:g} m")
     return Irregularity(
-        spectrum=name, roughness=roughness, cutoff_high=high, cutoff_low=low,
+        spectrum=name, roughness=roughness, cutoff_high=high, cutoff_low=low, band_in=band_in,
         wavelength_min=lmin, wavelength_max=lmax, repeat_length=repeat,
         fade_in_length=number(cfg, "irregularity.fade_in_length", minimum=0.0), **deterministic,
     )

@@ -38,3 +38,9 @@ rule trains:
     input:
         [figure_path(name) for name in FIGURES if name.startswith("trains")],
         [f"results/aggregate/{name}.nc" for name in STUDY["sets"] if name.startswith("trains")],
+
+
+rule band_in_time:
+    input:
+        [figure_path(name) for name in FIGURES if name.endswith("band_in_time")],
+        [f"results/aggregate/{name}.nc" for name in STUDY["sets"] if name.endswith("band_in_time")],
