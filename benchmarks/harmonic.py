@@ -1,5 +1,5 @@
 """The wheel-rail force over a harmonic irregularity: the time-domain solvers against the
-frequency-domain receptance solution (sftrail.receptance), in steady state.
+frequency-domain receptance solution (sftrail.analysis.receptance), in steady state.
 
     python benchmarks/harmonic.py                    # fast solver, speeds x wavelengths, and the P2 sweep
     python benchmarks/harmonic.py --reference        # the reference solver too (about 40 s a case)
@@ -20,7 +20,7 @@ import sys
 
 import numpy as np
 
-from sftrail import receptance
+from sftrail.analysis import receptance
 from sftrail.config import load_config
 from sftrail.params import Model
 

@@ -1,7 +1,7 @@
 # The paper's statements as data: every statement of Sections 3-4 and the conclusions of
 # Song, Dai and Lau (2024) that the study's data can confirm or refute. Each has the figure,
 # the paper's words, the quantity computed from the aggregates (or from the model, without
-# Monte Carlo), and the claim that decides "reproduced" (the grammar: src/sftrail/statements.py).
+# Monte Carlo), and the claim that decides "reproduced" (the grammar: src/sftrail/analysis/statements.py).
 # `snakemake --cores 2 paper` evaluates them: results/paper/statements.{csv,md,png}, and under
 # every reading of study.readings: results/paper/readings.{csv,png}.
 #

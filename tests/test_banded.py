@@ -11,11 +11,12 @@ import pytest
 import scipy.linalg as sla
 import scipy.sparse as sp
 
-from sftrail import banded, hydrodynamics
-from sftrail import frequency_response as fr
-from sftrail.beam import gauss_points, shape_functions
-from sftrail.excitation import excitation
-from sftrail.structure import TUBE_SHARE
+from sftrail.numerics import banded
+from sftrail.model import hydrodynamics
+from sftrail.solvers import frequency_response as fr
+from sftrail.numerics.beam import gauss_points, shape_functions
+from sftrail.model.excitation import excitation
+from sftrail.model.structure import TUBE_SHARE
 
 from conftest import model
 

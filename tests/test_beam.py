@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import scipy.sparse.linalg as spla
 
-from sftrail import beam
+from sftrail.numerics import beam
 
 
 def simply_supported(n_el, length, ei):
@@ -57,7 +57,7 @@ def test_shape_functions_interpolate_cubic_exactly():
 def test_banded_solver_matches_lapack_and_dense():
     import scipy.sparse as sp
 
-    from sftrail.banded import BandedCholesky
+    from sftrail.numerics.banded import BandedCholesky
 
     rng = np.random.default_rng(0)
     n, kd = 300, 7

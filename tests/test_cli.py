@@ -216,9 +216,9 @@ def test_compile_runs_every_compiled_path_and_records_it(tmp_path):
     info = json.loads(stamp.read_text())
     assert info["sftrail_version"] == sftrail.__version__ and info["seconds"] > 0
     assert "passage on the tube" in proc.stderr and "land track" in proc.stderr
-    with_numba = {p.stem for p in warmup.sources()}
-    package = Path(sftrail.__file__).parent
-    assert with_numba == {p.stem for p in package.glob("*.py") if "@njit" in p.read_text() or "njit(" in p.read_text()}
+    with_numba = set(warmup.sources())
+    package = Path(sftrail.__file__).resolve().parent
+    assert with_numba == {p for p in package.rglob("*.py") if "@njit" in p.read_text() or "njit(" in p.read_text()}
     assert list(tmp_path.iterdir()) == [stamp]
 
 
@@ -254,7 +254,7 @@ def test_the_memory_estimate_grows_as_the_run_does(tmp_path):
     """Measured, not assumed: two no-train records 2000 s apart; the estimate's growth against
     the processes' peak resident memory (records at 200 Hz at 32 points, float64, and the copies
     of the write)."""
-    from sftrail import cost
+    from sftrail.study import cost
     from sftrail.config import load_config
     from sftrail.params import Model
 

@@ -12,10 +12,11 @@ import pytest
 from scipy.optimize import brentq
 
 from conftest import one_period_reference_record
-from sftrail import design, frequency_response as fr
+from sftrail.analysis import design
+from sftrail.solvers import frequency_response as fr
 from sftrail.config import load_config
 from sftrail.params import Model
-from sftrail.excitation import excitation
+from sftrail.model.excitation import excitation
 
 SHARE = 0.5   # the modelled rail line carries half the tube (docs/model.md)
 

@@ -4,10 +4,10 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from sftrail import frequency_response as fr
-from sftrail import window
-from sftrail.banded import BandedCholesky
-from sftrail.structure import build
+from sftrail.solvers import frequency_response as fr
+from sftrail.model import window
+from sftrail.numerics.banded import BandedCholesky
+from sftrail.model.structure import build
 
 from conftest import model, one_period_reference_record, run_cli
 
@@ -35,7 +35,7 @@ def test_steady_response_is_the_time_domain_limit():
     load[rows[0], 0] = 1e5 * w[0] * np.exp(0.4j)
     c = system.damping
     amp = fr.steady_response(system, c, load, omega)[:, 0]
-    from sftrail.newmark import integrate_linear
+    from sftrail.numerics.newmark import integrate_linear
     k, mm = system.stiffness.toarray(), system.mass.toarray()
     dt, n = 0.01, 60_000
     us, _ = integrate_linear(mm, c.toarray(), k, lambda t: (load[:, 0] * np.exp(1j * omega[0] * t)).real,
@@ -134,7 +134,7 @@ def test_frequency_domain_std_matches_a_long_time_domain_run(tmp_path):
                  "run.points=[40.0, 100.0, 170.0]"]
     record = one_period_reference_record(tmp_path, overrides, 2)
     m = model(*overrides, quick=False)
-    from sftrail.excitation import excitation
+    from sftrail.model.excitation import excitation
     system = fr.tube_system(m, 5.0)
     sigma = fr.displacement_std(m, system, excitation(m).loads, [40.0, 100.0, 170.0])
     # no sampling error: the record is one whole period; what is left is Newmark and the meshes

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from sftrail import comfort, safety
+from sftrail.analysis import comfort, safety
 
 RATE = 200.0
 

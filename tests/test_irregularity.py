@@ -5,9 +5,9 @@ import dataclasses
 import numpy as np
 import pytest
 
-from sftrail import irregularity
+from sftrail.model import irregularity
 from sftrail.config import load_config
-from sftrail.randomness import streams
+from sftrail.model.randomness import streams
 
 from conftest import model
 

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from sftrail.newmark import integrate_linear
+from sftrail.numerics.newmark import integrate_linear
 
 
 def exact_sdof(m, c, k, f0, omega, t):

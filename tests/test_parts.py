@@ -5,7 +5,9 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from sftrail import beam, contact, fast, newmark
+from sftrail.numerics import beam, newmark
+from sftrail.model import contact
+from sftrail.solvers import fast
 
 G = 5.18e-8  # m N^-2/3, the wheel's Hertz constant
 
@@ -135,7 +137,7 @@ def test_the_vehicle_parts_march_a_train_as_newmark_does(coupling):
     against a dense Newmark march of M q'' + C q' + K q = g + B p(t): a coupled train of unequal
     cars (the dense path), and the same cars uncoupled (the per-car blocks)."""
     from conftest import model
-    from sftrail import vehicle
+    from sftrail.model import vehicle
 
     m = model("train.cars=3", f"train.coupling={coupling}", "train.carbody_masses=[60000, 40000, 45000]")
     vm = vehicle.train_matrices(m.vehicle, m.train, 0.0)   # no weight: the motion is all the forces'
@@ -169,8 +171,8 @@ def test_the_vehicle_parts_march_a_train_as_newmark_does(coupling):
 
 def test_the_windows_inverse_band_holds_the_inverse_to_its_reach():
     from conftest import model
-    from sftrail import window
-    from sftrail.banded import BandedCholesky
+    from sftrail.model import window
+    from sftrail.numerics.banded import BandedCholesky
 
     m = model(quick=False)
     win = window.track_window(m.track, 0.6, 120)

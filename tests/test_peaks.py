@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from sftrail import peaks, waves
+from sftrail.analysis import peaks
+from sftrail.model import waves
 
 
 def spectrum_components(hs=3.0, tp=5.0, gamma=3.3, df=1 / 4096):

@@ -1,11 +1,13 @@
 """The wheel-rail force, proven: both time-domain solvers against the frequency-domain
-receptance solution of a harmonic irregularity (sftrail.receptance), the receptances against
+receptance solution of a harmonic irregularity (sftrail.analysis.receptance), the receptances against
 closed forms and finite elements, and the deterministic defect's symmetry."""
 
 import numpy as np
 import pytest
 
-from sftrail import beam, outputs, receptance
+from sftrail.numerics import beam
+from sftrail import outputs
+from sftrail.analysis import receptance
 from sftrail.config import load_config
 from sftrail.params import Model
 
@@ -135,7 +137,7 @@ DEFECT = ["irregularity.spectrum=defect", "irregularity.defect.length=1.0", "irr
 
 
 def test_the_defect_profile_is_a_symmetric_raised_cosine():
-    from sftrail import irregularity
+    from sftrail.model import irregularity
 
     m = land(200, "fast", 150.0, *DEFECT, "irregularity.defect.amplitude=-1e-3")
     profile = irregularity.realise(m.irregularity, np.random.default_rng(0))

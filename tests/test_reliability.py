@@ -14,9 +14,10 @@ import xarray as xr
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from sftrail import cli, errors, fast
-from sftrail.excitation import excitation
-from sftrail.newmark import integrate_linear
+from sftrail import cli, errors
+from sftrail.solvers import fast
+from sftrail.model.excitation import excitation
+from sftrail.numerics.newmark import integrate_linear
 from sftrail.errors import NumericalError
 
 from conftest import model, run_cli

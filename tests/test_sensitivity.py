@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from scipy.stats import norm
 
-from sftrail import sensitivity as sa
+from sftrail.analysis import sensitivity as sa
 from sftrail.config import ConfigError
 
 A, B = 7.0, 0.1   # the Ishigami function's usual constants

@@ -1,4 +1,4 @@
-"""The statements engine (sftrail.statements) against cases whose answer is known: exact
+"""The statements engine (sftrail.analysis.statements) against cases whose answer is known: exact
 quantities, paired resampling, interval coverage on a known distribution, the verdict rules,
 and the paper's own statements file."""
 
@@ -8,7 +8,7 @@ import xarray as xr
 import yaml
 
 from conftest import ROOT, model
-from sftrail import statements as S
+from sftrail.analysis import statements as S
 from sftrail.config import ConfigError
 
 WORDS = {"minimal": [0.8, 1.25], "significant": 1.5}

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy import stats as sps
 
-from sftrail import statistics
+from sftrail.analysis import statistics
 
 
 def test_gumbel_fit_is_scipys_maximum_likelihood():

@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from sftrail import vehicle
+from sftrail.model import vehicle
 from sftrail.params import Train
-from sftrail.track import RAIL_LINES
+from sftrail.model.track import RAIL_LINES
 
 from conftest import model, run_cli
 from test_tunnel import hetenyi

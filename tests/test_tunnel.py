@@ -4,10 +4,10 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from sftrail import tunnel as tube
-from sftrail.hydrodynamics import added_mass_per_length, inertia_force_coefficient
-from sftrail.track import RAIL_LINES
-from sftrail.waves import vertical_transfer, wavenumber
+from sftrail.model import tunnel as tube
+from sftrail.model.hydrodynamics import added_mass_per_length, inertia_force_coefficient
+from sftrail.model.track import RAIL_LINES
+from sftrail.model.waves import vertical_transfer, wavenumber
 
 from conftest import model, run_cli
 
@@ -120,7 +120,7 @@ def test_slow_vehicle_gives_hetenyi_deflection(tmp_path, solver):
         t = ds.time.values
         w = ds.sft_displacement.sel(x=150.0).values.astype(float)
         p = float(ds.static_wheel_load)
-    from sftrail.vehicle import wheel_offsets
+    from sftrail.model.vehicle import wheel_offsets
     offsets = wheel_offsets(m.vehicle) - wheel_offsets(m.vehicle)[0]
     xw = offsets[None, :] + speed_kmh / 3.6 * t[:, None]
     # the modelled half: half the tube (k/2, EI/2) under one wheel per axle: same deflection as whole

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import scipy.linalg as sla
 
-from sftrail import contact, vehicle
+from sftrail.model import contact, vehicle
 
 from conftest import model, run_cli
 

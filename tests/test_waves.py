@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 from scipy import integrate
 
-from sftrail import waves
-from sftrail.randomness import streams
+from sftrail.model import waves
+from sftrail.model.randomness import streams
 
 from conftest import model
 

@@ -289,7 +289,7 @@ def test_the_paper_target_builds_the_statements_and_the_readings_matrix(study):
     """`snakemake paper` on the quick study (the default reading and one other): the tables, the
     page, both figures; every statement evaluated under both readings; the default target
     unchanged by it; the report holds them."""
-    from sftrail import statements
+    from sftrail.analysis import statements
 
     snakemake(study, "paper")
     paper = study / "results/paper"
@@ -447,7 +447,8 @@ def test_a_sensitivity_study_runs_its_points_as_simulate_jobs_and_grows_by_new_p
     """study.sensitivity from config alone: a Morris screening whose points are `simulate` runs
     (the seed an input), a Sobol' study of the tube in the frequency domain; the indices' file
     and figures; then a larger sample plans exactly the runs not made yet."""
-    from sftrail import factors, sensitivity
+    from sftrail import factors
+    from sftrail.analysis import sensitivity
 
     work = copy_workflow(tmp_path)
     seed = {"run.seed": {"distribution": "integer", "low": 0, "high": 1}}

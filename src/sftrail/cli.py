@@ -14,7 +14,7 @@ import time
 
 import numpy as np
 
-from . import __version__
+from .version import __version__
 from .config import ConfigError, load_config, set_value
 from .params import Model
 
@@ -235,7 +235,7 @@ def _check_output_path(path) -> None:
 def _check_cost(args, model, records=None, rate=None) -> None:
     """Refuse, before any allocation, a command whose estimated memory (sftrail.cost) is above
     numerics.memory_limit: one line with what it would need, what drives it and the limit."""
-    from . import cost
+    from .study import cost
 
     if args.command == "simulate":
         estimate = cost.simulate(model)
@@ -257,7 +257,7 @@ def _check_cost(args, model, records=None, rate=None) -> None:
 def _check_record_rate(model) -> None:
     """An output rate the solver cannot give, above its rate or not a whole fraction of it (records
     are every n-th step), is stated in one line on stderr and in the file's record_rate_hz."""
-    from .records import record_rate, record_step
+    from .solvers.records import record_rate, record_step
 
     dt = record_step(model)
     actual = record_rate(model)
@@ -286,7 +286,7 @@ def _levels(raw, option, unit):
             start, stop, step = (float(v) for v in raw.split(":"))
             if not step > 0 or stop < start:
                 raise ConfigError(option, raw, allowed)
-            from .design import grid
+            from .analysis.design import grid
 
             values = grid(start, stop, step)
         else:
@@ -313,7 +313,7 @@ def main(argv=None) -> int:
 
     args = parser().parse_args(argv)
     if args.command == "check":
-        from . import integrity
+        from .study import integrity
 
         return integrity.main(args.results, args.config, args.fix, untracked=args.untracked)
     log = None if args.quiet else (lambda msg: print(f"sftrail: {msg}", file=sys.stderr, flush=True))

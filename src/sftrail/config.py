@@ -14,21 +14,12 @@ import json
 import math
 from importlib import resources
 from pathlib import Path
-from typing import Any
 
 import yaml
 
+from .errors import ConfigError  # noqa: F401  (raised here; sftrail.config.ConfigError as before)
+
 STUDY_SECTION = "study"
-
-
-class ConfigError(ValueError):
-    """A configuration value is unknown or outside what the model allows."""
-
-    def __init__(self, parameter: str, value: Any, allowed: str):
-        self.parameter = parameter
-        self.value = value
-        self.allowed = allowed
-        super().__init__(f"{parameter}={value!r}: {allowed}")
 
 
 # libyaml's parser where PyYAML was built with it (ten times faster on the defaults, the same

@@ -1,5 +1,19 @@
-"""What a failed run raises: one class per way of failing, each with the exit code the command
-line returns (docs/reliability.md)."""
+"""Every error sftrail raises on purpose: a configuration value it refuses, and each way a run
+can fail, with the exit code the command line returns (docs/reliability.md)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+
+class ConfigError(ValueError):
+    """A configuration value is unknown or outside what the model allows (exit code 2)."""
+
+    def __init__(self, parameter: str, value: Any, allowed: str):
+        self.parameter = parameter
+        self.value = value
+        self.allowed = allowed
+        super().__init__(f"{parameter}={value!r}: {allowed}")
 
 
 class SimulationError(RuntimeError):

@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import __version__
+from .version import __version__
 from .config import config_hash
 from .params import Model
 
@@ -79,6 +79,15 @@ class Dataset:
     @property
     def variables(self) -> dict:
         return {**self.coords, **self.data_vars}
+
+    def to_xarray(self):
+        """The same variables, coordinates and attributes as an xarray.Dataset, as a reader of the
+        written file sees them (xarray is imported here, not by the solvers)."""
+        import xarray as xr
+
+        as_xr = lambda group: {k: xr.Variable(v.dims, v.data, v.attrs) for k, v in group.items()}  # noqa: E731
+        return xr.Dataset(as_xr(self.data_vars), coords=as_xr(self.coords),
+                          attrs={k: _attribute(v) for k, v in self.attrs.items()})
 
 
 def variable(dims, data, units: str, long_name: str, **attrs) -> Variable:

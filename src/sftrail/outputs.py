@@ -6,10 +6,14 @@ import time as clock
 
 import numpy as np
 
-from . import comfort, design, fast, frequency_response, io, maxima, peaks, records, reference, safety, vehicle, waves
+from .analysis import comfort, design, maxima, peaks, safety
+from . import solvers
+from .solvers import frequency_response, records, reference
+from . import io
+from .model import vehicle, waves
 from . import factors as registry
-from .excitation import excitation
-from .randomness import streams
+from .model.excitation import excitation
+from .model.randomness import streams
 from .params import KMH, Model
 
 
@@ -17,7 +21,7 @@ def simulate(model: Model, log=None) -> io.Dataset:
     """Run the pre-run and the passage (or the no-train record) and describe the result."""
     started = clock.perf_counter()
     exc = excitation(model)
-    sol = (fast if model.numerics.solver == "fast" else reference).run(model, exc, log)
+    sol = solvers.run(model, exc, log)
     res = sol.record
     points = np.asarray(model.run.points)
     v = io.variable

@@ -16,11 +16,12 @@ import platform
 import time
 from pathlib import Path
 
-from . import __version__
+from .version import __version__
 from .io import atomic_file
 
 # the modules that hold compiled (numba) functions: the workflow's compile job depends on them
-COMPILED_MODULES = ("banded", "beam", "contact", "fast", "hydrodynamics", "irregularity", "newmark")
+COMPILED_MODULES = ("numerics/banded", "numerics/beam", "model/contact", "solvers/fast", "model/hydrodynamics",
+                    "model/irregularity", "numerics/newmark")
 
 # a tiny case: every compiled path is taken, in about a second once compiled
 TINY = ("tunnel.length=150", "run.pre_run=10", "tunnel.mooring_spacing=50")

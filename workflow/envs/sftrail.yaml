@@ -19,9 +19,4 @@ dependencies:
       - numba==0.68.1
       - SALib==1.6.0
       - snakemake==9.27.1
-      - pytest==9.0.3
-      - hypothesis==6.155.2
-      - playwright==1.66.0
-      - snakefmt==0.10.3
-      - black==24.10.0
       - -e ../..

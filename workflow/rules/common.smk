@@ -10,7 +10,7 @@ from pathlib import Path
 from snakemake.utils import min_version, validate
 
 from sftrail import factors as F
-from sftrail import sensitivity
+from sftrail.analysis import sensitivity
 from sftrail.config import ConfigError, load_config, set_value
 from sftrail.params import Model
 
@@ -85,7 +85,7 @@ for _name, _levels in [(f"study.sets.{n}", l) for n, l in STUDY["sets"].items()]
 
 
 def _check_sensitivity(name, spec):
-    """A sensitivity study as sftrail reads it (sftrail.sensitivity.Study), every input a model
+    """A sensitivity study as sftrail reads it (sftrail.analysis.sensitivity.Study), every input a model
     key of a number kind with its units, and every sample point a valid model in every sea: one
     line naming the key, before any job."""
     where = f"study.sensitivity.{name}"
@@ -274,7 +274,7 @@ def sensitivity_study(name):
 
 def sensitivity_design(name):
     """The spacing grid and limit of a frequency-domain study's safe spacing (or study.design's)."""
-    from sftrail.design import grid as design_grid  # the tube's solvers: imported only when needed
+    from sftrail.analysis.design import grid as design_grid  # the tube's solvers: imported only when needed
 
     spec = STUDY["sensitivity"][name]
     return {

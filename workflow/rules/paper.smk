@@ -3,7 +3,7 @@ config/statements.yaml evaluated on the study's aggregates, under the default mo
 every other reading of what the paper leaves open (study.readings). Nothing here is part of
 the default target."""
 
-from sftrail import statements as paper_statements
+from sftrail.analysis import statements as paper_statements
 
 PAPER = STUDY["paper"]
 READINGS = STUDY["readings"]

@@ -153,7 +153,7 @@ properties:
       history_seeds: {type: array, minItems: 1, items: {type: integer, minimum: 0}}
       sensitivity:
         description: >
-          Global sensitivity studies (sftrail.sensitivity, docs/model.md): inputs (model keys, or
+          Global sensitivity studies (sftrail.analysis.sensitivity, docs/model.md): inputs (model keys, or
           run.seed) with their distributions within bounds, in the configuration's units; the
           outputs analysed; the method and its sample size; the seas and the case.
         type: object

@@ -15,7 +15,9 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from sftrail import factors, io, statistics
+from sftrail import factors, io
+from sftrail.analysis import statistics
+from sftrail.model.randomness import generator
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from logs import checked, logged  # noqa: E402
@@ -50,7 +52,7 @@ def _with_interval(out, name, triple, dims, coords, attrs, what, level):
 
 
 def _rng(spec, *key):
-    return np.random.Generator(np.random.PCG64(np.random.SeedSequence(spec["seed"], spawn_key=key)))
+    return generator(spec["seed"], *key)
 
 
 def seed_statistics(ds, spec):

@@ -1,5 +1,5 @@
 """Send a script's messages and any traceback to the job's log file; refuse damaged or foreign
-input files in one line each (sftrail.integrity) before a script uses them."""
+input files in one line each (sftrail.study.integrity) before a script uses them."""
 
 import sys
 import traceback
@@ -22,12 +22,12 @@ def logged(snakemake):
 
 
 def checked(paths, log, model=None, allow_foreign=False):
-    """``paths`` after sftrail.integrity has read each one: a damaged file, or a run made by another
+    """``paths`` after sftrail.study.integrity has read each one: a damaged file, or a run made by another
     sftrail version or (given ``model``, the study's model section) under another configuration,
     stops the job with one line per file (in the log and on Snakemake's console) naming it, what is
     wrong and the command that rebuilds it; nothing is written. ``allow_foreign``: foreign runs are
     used (the caller records which configuration each came from)."""
-    from sftrail import integrity
+    from sftrail.study import integrity
     from sftrail.config import resolve_mapping
 
     study = resolve_mapping(model) if model is not None else None

@@ -1,6 +1,6 @@
 """A sensitivity study's indices: the outputs of its sample points (time domain: the run files,
 each checked to hold its point; frequency domain: the chunks of tube answers), analysed per sea
-and output by sftrail.sensitivity (SALib), with the sample and the outputs' distribution."""
+and output by sftrail.analysis.sensitivity (SALib), with the sample and the outputs' distribution."""
 
 import json
 import sys
@@ -9,7 +9,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from sftrail import __version__, factors, io, sensitivity
+from sftrail import __version__, factors, io
+from sftrail.analysis import sensitivity
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from logs import checked, logged  # noqa: E402

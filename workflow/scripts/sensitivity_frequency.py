@@ -1,4 +1,4 @@
-"""The tube's answers (sftrail.design.tube_answers) at a chunk of a frequency-domain sensitivity
+"""The tube's answers (sftrail.analysis.design.tube_answers) at a chunk of a frequency-domain sensitivity
 study's sample points, in one sea: the model with the point's inputs set, its sea state's own
 peak period, the study's spacing grid and limit."""
 
@@ -8,7 +8,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from sftrail import __version__, design, io, sensitivity
+from sftrail import __version__, io
+from sftrail.analysis import design, sensitivity
 from sftrail.config import config_hash, load_config
 from sftrail.params import Model
 

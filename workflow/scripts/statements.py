@@ -5,7 +5,7 @@ import pandas as pd
 import xarray as xr
 
 from logs import logged
-from sftrail import statements
+from sftrail.analysis import statements
 from sftrail.config import load_config
 from sftrail.factors import path_label
 from sftrail.params import Model
@@ -18,7 +18,7 @@ def reading_model(model_file, overrides):
 
 
 def evaluate(statements_file, aggregates, model, reading, stats):
-    """The statements' results (sftrail.statements.Result) on ``aggregates`` (set name -> dataset)."""
+    """The statements' results (sftrail.analysis.statements.Result) on ``aggregates`` (set name -> dataset)."""
     parsed = statements.load(statements_file)
     evaluator = statements.Evaluator(aggregates, model, parsed.words, stats["seed"], stats["resamples"],
                                      stats["confidence"])

@@ -5,11 +5,11 @@ import shutil
 import pandas as pd
 
 from logs import logged
-from sftrail import statements
+from sftrail.analysis import statements
 
 
 def page(table: pd.DataFrame) -> str:
-    """The Markdown page of a statements table (the columns of sftrail.statements.COLUMNS)."""
+    """The Markdown page of a statements table (the columns of sftrail.analysis.statements.COLUMNS)."""
     results = [statements.Result(statements.Statement(row.id, str(row.section), row.figure, row.words, row.paper,
                                                       row.what, {}, {}, row.units),
                                  row.value, row.lower, row.upper, row.claim, row.verdict, row.reading)

@@ -6,7 +6,7 @@ from pathlib import Path
 import numpy as np
 
 from sftrail import io
-from sftrail.excitation import excitation
+from sftrail.model.excitation import excitation
 from sftrail.config import load_config
 from sftrail.params import Model
 

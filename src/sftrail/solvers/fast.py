@@ -29,20 +29,21 @@ import numpy as np
 import scipy.sparse as sp
 from numba import njit
 
-from . import banded, beam, contact, irregularity, newmark, vehicle
-from .banded import BandedCholesky
-from .banded import compiled_substitute_vector as _band_solve
-from .beam import hermite
-from .contact import NOT_CONVERGED, count_lift_off, solve_contacts
-from .irregularity import profile_value
-from .newmark import end_of_step
+from ..numerics import banded, beam, newmark
+from ..model import contact, irregularity, vehicle
+from ..numerics.banded import BandedCholesky
+from ..numerics.banded import compiled_substitute_vector as _band_solve
+from ..numerics.beam import hermite
+from ..model.contact import NOT_CONVERGED, count_lift_off, solve_contacts
+from ..model.irregularity import profile_value
+from ..numerics.newmark import end_of_step
 from .frequency_response import TubeSystem, WaveResponse, tube_system, wave_response
-from .newmark import Newmark
-from .params import Model
-from .errors import ContactConvergenceError, NumericalError
-from .excitation import Excitation
+from ..numerics.newmark import Newmark
+from ..params import Model
+from ..errors import ContactConvergenceError, NumericalError
+from ..model.excitation import Excitation
 from .records import Passage, Solution, TubeHistory, output_stride
-from .window import TrackWindow, bays_needed, track_window
+from ..model.window import TrackWindow, bays_needed, track_window
 
 CAR_DOFS, CAR_WHEELS = vehicle.N_DOF, vehicle.WHEELSETS   # compile-time constants of the loops
 

@@ -20,9 +20,9 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import reverse_cuthill_mckee
 
 from . import tunnel as tube
-from .assembly import ground_links, links
+from ..numerics.assembly import ground_links, links
 from .hydrodynamics import added_mass_per_length
-from .params import Model
+from ..params import Model
 from .track import RAIL_LINES, TrackMesh, track_matrices, track_mesh
 
 TUBE_SHARE = 1.0 / RAIL_LINES  # the modelled half carries this share of the tube

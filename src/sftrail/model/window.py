@@ -19,8 +19,8 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
-from .assembly import ground_links
-from .params import Track
+from ..numerics.assembly import ground_links
+from ..params import Track
 from .track import TrackMesh, track_matrices
 
 

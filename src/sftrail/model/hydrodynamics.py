@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from .beam import gauss_points, shape_functions
+from ..numerics.beam import gauss_points, shape_functions
 from .waves import WaveField
 
 

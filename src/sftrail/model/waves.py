@@ -12,7 +12,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from .params import Sea
+from ..params import Sea
 
 
 def pierson_moskowitz(f, hs: float, tp: float):

@@ -24,11 +24,12 @@ from functools import cached_property
 import numpy as np
 import scipy.sparse as sp
 
-from . import banded, beam, hydrodynamics
-from . import tunnel as tube
-from .params import Model
-from .structure import TUBE_SHARE
-from .waves import WaveField
+from ..numerics import banded, beam
+from ..model import hydrodynamics
+from ..model import tunnel as tube
+from ..params import Model
+from ..model.structure import TUBE_SHARE
+from ..model.waves import WaveField
 
 
 @dataclass

@@ -14,9 +14,9 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
-from . import beam
-from .assembly import links
-from .params import Track
+from ..numerics import beam
+from ..numerics.assembly import links
+from ..params import Track
 
 RAIL_LINES = 2  # two identical rail lines load the tube; the model keeps one (symmetry)
 

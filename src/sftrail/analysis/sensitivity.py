@@ -22,7 +22,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .config import ConfigError
+from ..config import ConfigError
+from ..model.randomness import generator
 
 DISTRIBUTIONS = ("uniform", "normal", "lognormal", "integer")
 METHODS = ("morris", "sobol")
@@ -304,7 +305,7 @@ def read_runs(study: Study, paths, points, provenance: dict | None = None) -> np
     gathers in the same pass the outputs' ``units`` and the runs' ``versions`` and ``hashes``."""
     import xarray as xr
 
-    from .config import lookup
+    from ..config import lookup
 
     out = np.empty((len(paths), len(study.outputs)))
     for p, (path, point) in enumerate(zip(paths, points)):
@@ -390,7 +391,7 @@ def dataset(study: Study, outputs: np.ndarray, units: dict, confidence: float = 
         ds[key] = (dims, table[key], {"long_name": described[key]})
     rows = study.distribution_rows()
     if rows is not None:
-        rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence(study.seed, spawn_key=(7,))))
+        rng = generator(study.seed, 7)
         sample = outputs[:, rows, :]
         ds["joint_draw"] = (("point",), np.isin(np.arange(points), rows).astype("i1"),
                             {"units": "1", "long_name": "1: the point is a draw of the inputs' joint distribution "
@@ -433,7 +434,7 @@ def dataset(study: Study, outputs: np.ndarray, units: dict, confidence: float = 
 def assignments(sea: str, case, overrides: dict) -> list[str]:
     """The ``key=value`` settings (config.set_value) of one sample point: its sea state, the
     study's case (the paper's factors, in the configuration's units) and the point's inputs."""
-    from . import factors
+    from .. import factors
 
     out = [f"sea.state={sea}"]
     for name, value in case:

@@ -21,10 +21,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import fast
-from .frequency_response import tube_system, wave_response
-from .params import Model
-from .excitation import excitation
+from ..solvers import fast
+from ..solvers.frequency_response import tube_system, wave_response
+from ..params import Model
+from ..model.excitation import excitation
 
 CHUNK_RECORDS = 200  # records per matrix product (memory: chunk x samples doubles)
 

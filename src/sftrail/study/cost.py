@@ -15,7 +15,7 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass
 
-from .params import Model
+from ..params import Model
 
 BYTES = 8                  # float64
 COMPLEX = 16               # complex128
@@ -87,7 +87,7 @@ def tube_dofs(model: Model) -> float:
 def simulate(model: Model) -> Cost:
     """`sftrail simulate`: the tube's wave response, the passage's wave grid (fast solver), the
     reference's banded matrices, the records; steps of the passage or the no-train record."""
-    from .records import record_rate, record_step
+    from ..solvers.records import record_rate, record_step
 
     num, run = model.numerics, model.run
     points = len(run.points)

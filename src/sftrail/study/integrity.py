@@ -16,8 +16,8 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
-from . import __version__
-from . import factors as F
+from ..version import __version__
+from .. import factors as F
 
 # what every file of a kind has (its ``command`` attribute; aggregates and sensitivity files by title)
 REQUIRED = {
@@ -187,7 +187,7 @@ def main(results, config_path=None, fix=False, out=None, untracked=None) -> int:
     the damaged, foreign and left-over files (orphans, given ``untracked``, are listed and kept)."""
     import sys
 
-    from .config import ConfigError, load_config
+    from ..config import ConfigError, load_config
 
     out = out or sys.stdout
     root = Path(results)

@@ -22,7 +22,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from . import contact
-from .params import Train, Vehicle
+from ..params import Train, Vehicle
 
 N_DOF = 10                      # per car
 WHEELSETS = 4                   # per car

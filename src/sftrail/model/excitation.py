@@ -7,7 +7,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from . import hydrodynamics, irregularity, waves
-from .params import Model
+from ..params import Model
 from .randomness import streams
 
 

@@ -14,9 +14,9 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from . import beam
-from .assembly import ground_links
-from .params import Tunnel
+from ..numerics import beam
+from ..numerics.assembly import ground_links
+from ..params import Tunnel
 
 
 @dataclass(frozen=True)

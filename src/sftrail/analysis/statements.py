@@ -35,8 +35,9 @@ from dataclasses import dataclass, field
 import numpy as np
 import yaml
 
-from . import factors
-from .config import ConfigError
+from .. import factors
+from ..config import ConfigError
+from ..model.randomness import generator
 from .statistics import percentile_interval, resample_indices
 
 REPRODUCED, NOT_REPRODUCED, INCONCLUSIVE = "reproduced", "not reproduced", "inconclusive"
@@ -214,8 +215,7 @@ class Evaluator:
         return self._model_cache
 
     def evaluate(self, s: Statement, reading: str = "default") -> Result:
-        rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence(self.seed,
-                                                                         spawn_key=(zlib.crc32(s.id.encode()),))))
+        rng = generator(self.seed, zlib.crc32(s.id.encode()))
         index = resample_indices(self.n_seeds, self.resamples, rng) if self.n_seeds else None
         try:
             est, boot = self._quantity(s.quantity, {}, index)
@@ -343,8 +343,10 @@ def _combine_boot(op, ba, bb, ea, eb):
 def model_quantity(model, kind: str, args: dict) -> float:
     """The quantities a statement takes from the model itself (no Monte Carlo); the paper's
     factors among ``args`` (sea, heading, mooring_spacing, depth) set the case."""
-    from . import frequency_response, peaks, waves
-    from .excitation import excitation
+    from ..solvers import frequency_response
+    from . import peaks
+    from ..model import waves
+    from ..model.excitation import excitation
 
     m = model.with_settings(*(f"{factors.factor(name).key}={value}" for name, value in args.items()
                               if name in factors.PAPER))

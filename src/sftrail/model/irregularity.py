@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from .params import Irregularity
+from ..params import Irregularity
 
 POINTS_PER_SHORTEST_WAVELENGTH = 128  # sampling of the profile before linear interpolation
 POINTS_PER_HARMONIC = 1024            # per wavelength: linear interpolation error (pi/N)^2/2 = 5e-6

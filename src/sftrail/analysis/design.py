@@ -14,9 +14,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import frequency_response
-from .excitation import excitation
-from .params import Model
+from ..solvers import frequency_response
+from ..model.excitation import excitation
+from ..params import Model
 
 
 @dataclass(frozen=True)

@@ -24,14 +24,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import contact, hydrodynamics, vehicle, waves
-from .banded import BandedCholesky, InverseColumns
-from .errors import ContactConvergenceError, NumericalError
-from .excitation import Excitation
-from .newmark import Newmark
-from .params import Model
+from ..model import contact, hydrodynamics, vehicle, waves
+from ..numerics.banded import BandedCholesky, InverseColumns
+from ..errors import ContactConvergenceError, NumericalError
+from ..model.excitation import Excitation
+from ..numerics.newmark import Newmark
+from ..params import Model
 from .records import Passage, Solution, TubeHistory, output_stride
-from .structure import TUBE_SHARE, Structure, build
+from ..model.structure import TUBE_SHARE, Structure, build
 
 CHUNK = 256  # time steps of wave load evaluated at once
 
@@ -340,7 +340,7 @@ def no_train(model: Model, structure: Structure, exc: Excitation, pre: PreRun) -
 
 def modes(model: Model, count: int, wet: bool):
     """Natural frequencies (Hz) and tube mode shapes (at the tube nodes) of the track-tube structure."""
-    from .tunnel import natural_frequencies, normalised_shapes
+    from ..model.tunnel import natural_frequencies, normalised_shapes
 
     structure = build(model)
     m = structure.mass + (structure.added_mass if wet else 0)

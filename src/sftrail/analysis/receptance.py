@@ -33,8 +33,10 @@ from __future__ import annotations
 import numpy as np
 import scipy.linalg as sla
 
-from . import vehicle as vehicle_model
-from .params import Model, Track
+from .. import solvers
+from ..model import vehicle as vehicle_model
+from ..model.excitation import excitation
+from ..params import Model, Track
 
 BAYS_BEYOND = 50         # sleeper bays of track beyond the outer wheels (30 m: 30 bays give the same to 1e-12)
 BAY_POSITIONS = 6        # wheel positions in a sleeper bay the receptance is averaged over (12: the same to 1e-5)
@@ -195,17 +197,15 @@ def time_domain_forces(model: Model, wavelength: float, amplitude: float) -> np.
     wheel forces of a passage over the harmonic minus those of the same passage on a smooth track
     (which leaves the sleepers' own excitation out), fitted at w = 2 pi v / wavelength over the
     steady part of the passage (the leading wheel from STEADY_FROM to the tunnel's end)."""
-    from . import outputs
-
     forces = []
     for case in (harmonic_case(model, wavelength, amplitude), model.with_settings("irregularity.spectrum=none")):
-        ds = outputs.simulate(case)
-        forces.append(ds.variables["wheel_rail_force"].data[:, 0].astype(float))   # the leading car
-        time = ds.variables["time"].data
+        record = solvers.run(case, excitation(case)).record
+        forces.append(record.wheel_rail_force[:, :vehicle_model.WHEELSETS].astype(float))   # the leading car
+        time = record.time
     speed = model.run.speed
     keep = (time * speed >= STEADY_FROM) & (time * speed <= model.tunnel.length)
     dp = forces[0] - forces[1]
-    return np.array([fit_harmonic(time[keep], dp[keep, i], speed / wavelength) for i in range(4)])
+    return np.array([fit_harmonic(time[keep], dp[keep, i], speed / wavelength) for i in range(dp.shape[1])])
 
 
 def random_forces(model: Model, points: int = 150):
@@ -213,7 +213,7 @@ def random_forces(model: Model, points: int = 150):
     irregularity (the spectrum over its band, one-sided in Omega: sigma^2 = int |H|^2 S dOmega),
     and the leading wheel's zero up-crossing rate (Hz); linear, so it holds while no wheel lifts off.
     ``points``: log-spaced spatial frequencies of the integral."""
-    from .irregularity import german_spectrum
+    from ..model.irregularity import german_spectrum
 
     irr, v = model.irregularity, model.run.speed
     big_omega = np.geomspace(2.0 * np.pi / irr.wavelength_max, 2.0 * np.pi / irr.wavelength_min, points)
