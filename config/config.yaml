@@ -176,7 +176,8 @@ study:
   paper:        # `snakemake --cores 2 paper`: the paper's statements against the study (docs/paper-comparison.md)
     statements: config/statements.yaml
     readings: [default, band-305m, jonswap-printed-rad, jonswap-printed-hz, suspension-per-wheelset, depth-to-crown,
-               rayleigh-f1-10f1, band-in-time, band-in-time-305m, band-in-time-per-wheelset]   # of study.readings, in this order
+               rayleigh-f1-10f1, band-in-time]   # of study.readings, evaluated in this order (add the band-in-time-* pairs
+                                                  # to evaluate them: 468 runs each; docs/paper-comparison.md)
   readings:     # readings of what the paper leaves open: model overrides; the sets the statements read
                 # are rerun under each, and every statement evaluated (docs/paper-comparison.md)
     default: {}                                             # the model as configured (docs/model.md)
