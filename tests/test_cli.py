@@ -194,7 +194,7 @@ def test_configs_parse_the_same_by_libyaml_and_by_pure_python():
     from sftrail.config import parse_yaml
 
     root = Path(__file__).resolve().parents[1]
-    files = sorted((root / "config").glob("*.yaml")) + [root / "src" / "sftrail" / "data" / "config.yaml"]
+    files = sorted((root / "config").glob("*.yaml")) + [root / "src" / "sftrail" / "data" / "defaults.yaml"]
     assert len(files) >= 3
     for path in files:
         text = path.read_text()

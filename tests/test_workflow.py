@@ -401,21 +401,13 @@ def sensitivity_spec(method="morris", size=2, domain="time", **inputs):
             "outputs": outputs, "inputs": {**base, **inputs}}
 
 
+# Through the real Snakemake, one of each way a configuration is refused (the schema, a model
+# value, a figure's keys); tests/test_validation.py has the rest, without Snakemake's parse.
 @pytest.mark.parametrize("override,named", [
-    ({"study": {"colour": "red"}}, "colour"),
-    ({"study": {"seeds": "many"}}, "seeds"),
-    ({"study": {"sets": {"speeds": {**SPEEDS, "speed": []}}}}, "speed"),
     ({"study": {"sets": {"speeds": {**SPEEDS, "mooring_spacing": [0]}}}}, "mooring_spacing"),
-    ({"tunnel": {"damping_ratio": -1}}, "tunnel.damping_ratio"),
-    ({"study": {"design": {"heading": 90, "mooring_spacing": {"start": 10, "stop": 50, "step": 10},
-                           "peak_period": {"start": 3, "stop": 9, "step": 1}, "limit": 0}}}, "limit"),
-    ({"indices": {"sperling_limits": [3.0, 2.5]}}, "indices.sperling_limits"),
-    ({"study": {"sets": {"speeds": {**SPEEDS, "hydrodynamics.colour": [1.0]}}}}, "hydrodynamics.colour"),
-    ({"study": {"sets": {"speeds": {**SPEEDS, "hydrodynamics.drag_coefficient": ["high"]}}}},
-     "hydrodynamics.drag_coefficient"),
     ({"study": {"sets": {"speeds": {**SPEEDS, "tunnel.damping_ratio": [-1]}}}}, "tunnel.damping_ratio"),
-    ({"study": {"sets": {"speeds": {**SPEEDS, "sea.heading": [30]}}}}, "sea.heading"),
-    ({"study": {"sets": {"speeds": {**SPEEDS, "colour": [1]}}}}, "colour"),
+    ({"study": {"figures": {"bad": {"kind": "boxplot", "caption": "c", "set": "speeds", "variable": "v"}}}},
+     "study.figures.bad"),
 ])
 def test_invalid_config_is_rejected_before_any_job(tmp_path, override, named):
     copy_workflow(tmp_path)
@@ -426,13 +418,9 @@ def test_invalid_config_is_rejected_before_any_job(tmp_path, override, named):
 
 
 @pytest.mark.parametrize("inputs,named", [
-    # a key that is not the model's, a range upside down, units not the key's, sample points
-    # outside what the model allows (damping ratio above 1), a sea that is not a state
-    ({"tunnel.colour": {"low": 0, "high": 1}}, "tunnel.colour"),
-    ({"tunnel.damping_ratio": {"low": 0.05, "high": 0.01}}, "tunnel.damping_ratio"),
-    ({"tunnel.mooring_stiffness": {"low": 5e4, "high": 2e5, "units": "kN m-1"}}, "tunnel.mooring_stiffness.units"),
+    # sample points outside what the model allows (damping ratio above 1): found only when the
+    # sensitivity target is asked for; tests/test_validation.py has the other refusals
     ({"tunnel.damping_ratio": {"low": 0.5, "high": 2.0}}, "tunnel.damping_ratio"),
-    (None, "stormy"),
 ])
 def test_a_bad_sensitivity_study_is_rejected_before_any_job(tmp_path, inputs, named):
     copy_workflow(tmp_path)

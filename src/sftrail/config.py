@@ -1,7 +1,8 @@
 """Reading, overriding and checking the model configuration.
 
-The defaults are the project's ``config/config.yaml`` (shipped inside the package as
-``sftrail/data/config.yaml``). A user file given with ``--config`` is merged over them key by
+The defaults are the package's own file, ``sftrail/data/defaults.yaml`` (the paper's Table 1
+and the choices of docs/model.md); a study's ``config/config.yaml`` is the workflow's, never
+read here. A user file given with ``--config`` is merged over them key by
 key, then ``--set section.key=value`` overrides single values. Every key must already exist in
 the defaults, so a typo is an error, not a silently ignored setting.
 """
@@ -34,10 +35,8 @@ def parse_yaml(text: str):
 
 def default_config() -> dict:
     """The packaged defaults (the paper's Table 1 and the notes' choices), as a fresh dict."""
-    text = resources.files("sftrail").joinpath("data/config.yaml").read_text()
-    cfg = parse_yaml(text)
-    cfg.pop(STUDY_SECTION, None)
-    return cfg
+    text = resources.files("sftrail").joinpath("data/defaults.yaml").read_text()
+    return parse_yaml(text)
 
 
 def _merge(base: dict, override: dict, prefix: str = "") -> dict:
@@ -46,7 +45,9 @@ def _merge(base: dict, override: dict, prefix: str = "") -> dict:
         name = f"{prefix}{key}"
         if key not in base:
             raise ConfigError(name, value, "unknown key; allowed: " + ", ".join(sorted(base)))
-        if isinstance(base[key], dict) and isinstance(value, dict) and not _is_free_map(name):
+        if isinstance(base[key], dict) and isinstance(value, dict) and _is_free_map(name):
+            out[key].update(copy.deepcopy(value))  # new entries added, a named one replaced whole
+        elif isinstance(base[key], dict) and isinstance(value, dict):
             out[key] = _merge(base[key], value, name + ".")
         else:
             out[key] = copy.deepcopy(value)

@@ -1,6 +1,6 @@
 """Units and names of every model configuration key, for study factors over any parameter.
 
-A study set may vary any key of the model configuration (``config/config.yaml``); its aggregate
+A study set may vary any key of the model configuration (``sftrail/data/defaults.yaml``); its aggregate
 then carries that key as a dimension, and figures label it. This table gives each key its
 units (CF, in the configuration's own units: km/h and degrees at the edges), a long name and a
 short symbol. ``*`` stands for one name of a user-extensible map (sea states, spectra).

@@ -11,7 +11,7 @@ rule aggregate:
         factors=lambda w: extra_factors(set_levels(w.name)),
         overrides={},
         title=lambda w: f"sftrail aggregate {w.name}",
-        model=MODEL,
+        model=RESOLVED,
         allow_foreign=STUDY["allow_foreign_runs"],
     conda:
         SFTRAIL_ENV

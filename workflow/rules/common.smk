@@ -1,8 +1,7 @@
-"""Configuration checks and the study as lists of files. Nothing here computes physics."""
+"""The study as lists of files, paths and wildcards; its configuration checked once, by
+sftrail.study.validation, before any job. Nothing here computes physics."""
 
-import copy
 import itertools
-import json
 import sys
 from functools import lru_cache
 from pathlib import Path
@@ -10,9 +9,8 @@ from pathlib import Path
 from snakemake.utils import min_version, validate
 
 from sftrail import factors as F
-from sftrail.analysis import sensitivity
-from sftrail.config import ConfigError, load_config, set_value
-from sftrail.params import Model
+from sftrail.errors import ConfigError
+from sftrail.study import validation
 
 min_version("8.0")
 
@@ -28,111 +26,24 @@ report: "../report/workflow.rst"
 
 validate(config, "../schemas/config.schema.yaml")
 
-MODEL = {key: value for key, value in config.items() if key != "study"}
-STUDY = config["study"]
-STUDY.setdefault("allow_foreign_runs", False)
+
+def checked(check, *args):
+    """A check of sftrail.study.validation; a value it refuses stops the workflow in one line."""
+    try:
+        return check(*args)
+    except ConfigError as exc:
+        raise ValueError(f"invalid configuration: {exc}") from None
+
+
+CHECKED = checked(validation.check, config, workflow.basedir)
+RESOLVED = CHECKED.model  # the model every job reads: the package's defaults, the study's overrides
+STUDY = CHECKED.study
 FACTORS = F.PAPER
-
-
-def _check_model(model):
-    """Every model value through sftrail's own checks, before any job runs."""
-    import tempfile
-    import yaml
-
-    with tempfile.NamedTemporaryFile("w", suffix=".yaml") as handle:
-        yaml.safe_dump(model, handle)
-        handle.flush()
-        try:
-            cfg = load_config(handle.name)
-            Model.from_config(cfg)
-        except ConfigError as exc:
-            raise ValueError(f"invalid configuration: {exc}") from None
-    return cfg
 
 
 def extra_factors(levels):
     """The model keys a study set varies besides the paper's five factors (dotted names)."""
     return [name for name in levels if F.is_extra(name)]
-
-
-def _check_extra_levels(cfg, where, extra):
-    """Every combination of a set's extra factor levels is a valid model: one line naming the key."""
-    for name, values in extra.items():
-        for value in values:
-            try:
-                F.check_level(cfg, name, value, where)
-            except ConfigError as exc:
-                raise ValueError(f"invalid configuration: {exc}") from None
-    for combo in itertools.product(*extra.values()):
-        trial = copy.deepcopy(cfg)
-        try:
-            for name, value in zip(extra, combo):
-                set_value(trial, f"{name}={F.path_label(name, value)}")
-            Model.from_config(trial)
-        except ConfigError as exc:
-            levels = ", ".join(f"{n}={F.path_label(n, v)}" for n, v in zip(extra, combo))
-            raise ValueError(f"invalid configuration: {where} ({levels}): {exc}") from None
-
-
-RESOLVED = _check_model(MODEL)
-for _name, _levels in [(f"study.sets.{n}", l) for n, l in STUDY["sets"].items()] + [
-    ("study.factorial", STUDY["factorial"])
-]:
-    for _sea in _levels["sea"]:
-        if _sea not in list(config["sea"]["states"]) + ["calm", "regular"]:
-            raise ValueError(f"invalid configuration: {_name}: sea {_sea!r} is not a sea state")
-    _check_extra_levels(RESOLVED, _name, {k: _levels[k] for k in extra_factors(_levels)})
-
-
-def _check_sensitivity(name, spec):
-    """A sensitivity study as sftrail reads it (sftrail.analysis.sensitivity.Study), every input a model
-    key of a number kind with its units, and every sample point a valid model in every sea: one
-    line naming the key, before any job."""
-    where = f"study.sensitivity.{name}"
-    try:
-        study = sensitivity.Study.from_spec(name, spec)
-    except ConfigError as exc:
-        raise ValueError(f"invalid configuration: {exc}") from None
-    for sea in study.seas:
-        if sea not in config["sea"]["states"]:
-            raise ValueError(f"invalid configuration: {where}.sea: {sea!r} is not a JONSWAP sea state of sea.states")
-    if study.domain == "frequency" and label(dict(study.case)["mooring_spacing"]) == "none":
-        raise ValueError(f"invalid configuration: {where}.case.mooring_spacing: the tube's answers need a tunnel")
-    for inp in study.inputs:
-        key = f"{where}.inputs.{inp.key}"
-        try:
-            if inp.key != sensitivity.SEED_KEY:
-                for bound in (inp.low, inp.high):
-                    F.check_level(RESOLVED, inp.key, bound, f"{where}.inputs")
-                if inp.units and inp.units != F.factor(inp.key).units:
-                    raise ConfigError(
-                        f"{key}.units",
-                        inp.units,
-                        f"the key is in {F.factor(inp.key).units!r} (the configuration's units)",
-                    )
-            elif inp.distribution != "integer" or inp.low < 0:
-                raise ConfigError(key, inp.distribution, "the seed is an integer input with low >= 0")
-        except ConfigError as exc:
-            raise ValueError(f"invalid configuration: {exc}") from None
-    for key, value in study.fixed:
-        try:
-            F.check_level(RESOLVED, key, value, f"{where}.set")
-        except ConfigError as exc:
-            raise ValueError(f"invalid configuration: {exc}") from None
-    for sea in study.seas:
-        for p, (overrides, seed) in enumerate(study.runs(RESOLVED["run"]["seed"], F.path_label)):
-            trial = copy.deepcopy(RESOLVED)
-            try:
-                for assignment in sensitivity.assignments(sea, study.case, overrides):
-                    set_value(trial, assignment)
-                Model.from_config(trial)
-            except ConfigError as exc:
-                raise ValueError(
-                    f"invalid configuration: {where}: sample point {p} ({sea}, "
-                    + ", ".join(f"{k}={F.path_label(k, v)}" for k, v in overrides.items())
-                    + f"): {exc}"
-                ) from None
-    return study
 
 
 def label(value, name="mooring_spacing"):
@@ -224,41 +135,38 @@ def spectral_files(spec):
 
 def figure_inputs(name):
     """Input files of one figure, from its entry in study.figures."""
-    try:
-        return figure_inputs_of(STUDY["figures"][name])
-    except ValueError as exc:
-        raise ValueError(f"invalid configuration: study.figures.{name}: {exc}") from None
+    return figure_inputs_of(STUDY["figures"][name])
 
 
 def figure_inputs_of(spec):
-    kind = spec["kind"]
-    if kind == "boxplot" and spec["x"] == "x" and "sft_displacement" in str(spec["variable"]):
-        return {"data": f"results/aggregate/{spec['set']}.nc", "overlay": maxima_files(spec)}
-    if kind in ("boxplot", "dispersion", "convergence", "extremes"):
-        return {"data": f"results/aggregate/{spec['set']}.nc"}
-    if kind == "design":
+    """The files a figure's kind reads (sftrail.study.validation.FIGURE_KINDS: its ``inputs``)."""
+    inputs = validation.FIGURE_KINDS[spec["kind"]].inputs
+    if inputs == "aggregate":
+        files = {"data": f"results/aggregate/{spec['set']}.nc"}
+        if spec["kind"] == "boxplot" and spec["x"] == "x" and "sft_displacement" in str(spec["variable"]):
+            files["overlay"] = maxima_files(spec)
+        return files
+    if inputs == "design":
         return {"design": [DESIGN.format(sea=spec["sea"], depth=label(d)) for d in listify(spec["depth"])]}
-    if kind == "history":
+    if inputs == "runs":
         case = {f: listify(spec["case"][f]) for f in spec["case"]}
         case[spec.get("hue") or spec["panels"]] = spec["levels"]
         seeds = STUDY["history_seeds"][: spec.get("seeds", len(STUDY["history_seeds"]))]
         return {"runs": runs(case, seeds=seeds)}
-    if kind == "waves":
+    if inputs == "waves":
         return {"waves": [f"results/waves/{sea}_seed{STUDY['waves']['seed']}.nc" for sea in STUDY["waves"]["sea"]]}
-    if kind == "velocity":
+    if inputs == "velocity":
         v = STUDY["velocity"]
         return {"velocity": [f"results/waves/velocity_{v['sea']}_h{label(h)}.nc" for h in v["heading"]]}
-    if kind == "frequencies":
+    if inputs == "modes":
         return {
             "modes": [
                 f"results/modes/m{label(m)}_{s}.nc" for m in STUDY["modes"]["mooring_spacing"] for s in ("dry", "wet")
             ]
         }
-    if kind == "shapes":
+    if inputs == "mode":
         return {"modes": f"results/modes/m{label(spec['mooring_spacing'])}_dry.nc"}
-    if kind == "schematic":
-        return {"model": "results/config/model.yaml"}
-    raise ValueError(f"kind={kind!r} is not known")
+    return {"model": "results/config/model.yaml"}
 
 
 SENSITIVITY_NAMES = list(STUDY.get("sensitivity", {}))
@@ -269,7 +177,7 @@ def sensitivity_study(name):
     """A sensitivity study, sampled and checked point by point (about a second for thousands of
     points) when a target needs it, before any of its jobs: not on every parse of the workflow,
     which each cluster job repeats."""
-    return _check_sensitivity(name, STUDY["sensitivity"][name])
+    return checked(validation.check_sensitivity, RESOLVED, name, STUDY["sensitivity"][name])
 
 
 def sensitivity_design(name):
@@ -322,30 +230,6 @@ def figure_code(name):
 # ---- for the rules of paper.smk -----------------------------------------------
 
 
-def _check_readings():
-    try:
-        parsed = paper_statements.load(STATEMENTS_FILE)
-    except (OSError, ConfigError) as exc:
-        raise ValueError(f"invalid configuration: study.paper.statements: {exc}") from None
-    missing = sorted(parsed.sets() - set(STUDY["sets"]))
-    if missing:
-        raise ValueError(
-            f"invalid configuration: {PAPER['statements']} reads the sets {missing}, "
-            f"which study.sets does not define"
-        )
-    if READINGS.get("default") != {}:
-        raise ValueError("invalid configuration: study.readings.default must be {} (the model as configured)")
-    unknown = [r for r in EVALUATED if r not in READINGS]
-    if unknown:
-        raise ValueError(
-            f"invalid configuration: study.paper.readings: {unknown} are not readings of study.readings; "
-            f"defined: {', '.join(READINGS)}"
-        )
-    for name, overrides in READINGS.items():
-        _check_extra_levels(RESOLVED, f"study.readings.{name}", {k: [v] for k, v in overrides.items()})
-    return sorted(parsed.sets())
-
-
 def reading_aggregate(reading, name):
     if reading == "default":
         return f"results/aggregate/{name}.nc"
@@ -353,6 +237,8 @@ def reading_aggregate(reading, name):
 
 
 # ---- for the rules of sensitivity.smk -----------------------------------------
+
+FREQUENCY_CHUNK = 32  # sample points per frequency-domain job (about 0.3 s each)
 
 
 def sensitivity_case(study):

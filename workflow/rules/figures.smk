@@ -19,7 +19,7 @@ rule figure:
         kind=lambda w: figure_kind(w.figure),
         spec=lambda w: STUDY["figures"][w.figure],
         study={key: STUDY[key] for key in ("history_point", "modes", "statistics")},
-        indices=config["indices"],
+        indices=RESOLVED["indices"],
     conda:
         SFTRAIL_ENV
     log:

@@ -3,15 +3,11 @@ config/statements.yaml evaluated on the study's aggregates, under the default mo
 every other reading of what the paper leaves open (study.readings). Nothing here is part of
 the default target."""
 
-from sftrail.analysis import statements as paper_statements
-
 PAPER = STUDY["paper"]
 READINGS = STUDY["readings"]
 EVALUATED = PAPER["readings"]
 STATEMENTS_FILE = str(Path(workflow.basedir) / PAPER["statements"])
-
-
-STATEMENT_SETS = _check_readings()
+STATEMENT_SETS = list(CHECKED.statement_sets)
 
 
 rule aggregate_reading:
@@ -24,7 +20,7 @@ rule aggregate_reading:
         factors=lambda w: extra_factors(STUDY["sets"][w.name]),
         overrides=lambda w: READINGS[w.reading],
         title=lambda w: f"sftrail aggregate {w.name}, reading {w.reading}",
-        model=MODEL,
+        model=RESOLVED,
         allow_foreign=STUDY["allow_foreign_runs"],
     conda:
         SFTRAIL_ENV

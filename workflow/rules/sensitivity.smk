@@ -3,7 +3,6 @@ one job per sample point (time domain: the `simulate` rule's own run files, so e
 runs only the new points) or per chunk of points (frequency domain: the tube alone), then the
 indices with their intervals and the figures. Nothing here is part of the default target."""
 
-FREQUENCY_CHUNK = 32  # sample points per frequency-domain job (about 0.3 s each)
 SENSITIVITY_FIGURES = ("indices", "distribution")
 
 
@@ -45,7 +44,7 @@ rule sensitivity_analysis:
         spec=lambda w: STUDY["sensitivity"][w.name],
         statistics=STUDY["statistics"],
         described=lambda w: sensitivity_study(w.name).describe(),
-        model=MODEL,
+        model=RESOLVED,
     conda:
         SFTRAIL_ENV
     log:

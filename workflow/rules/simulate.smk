@@ -23,7 +23,7 @@ rule model_config:
     output:
         "results/config/model.yaml",
     params:
-        model=MODEL,
+        model=RESOLVED,
     conda:
         SFTRAIL_ENV
     log:

@@ -1,10 +1,12 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
 description: >
-  sftrail workflow configuration. The model sections are checked here for structure and by
-  sftrail itself for every value; the study section is checked here in full.
+  sftrail workflow configuration: the study section, and any model section, which overrides the
+  package's defaults (src/sftrail/data/defaults.yaml) for the study's jobs. This schema checks
+  the structure; sftrail.study.validation checks every model value, every level and reading
+  as a model, and each figure's keys against its kind.
 type: object
 additionalProperties: false
-required: [constants, sea, hydrodynamics, tunnel, vehicle, train, track, contact, irregularity, run, numerics, output, indices, study]
+required: [study]
 $defs:
   grid:
     type: object
@@ -212,6 +214,6 @@ properties:
           type: object
           required: [kind, caption]
           properties:
-            kind: {enum: [waves, velocity, boxplot, history, frequencies, shapes, dispersion, schematic, convergence, extremes, design]}
+            kind: {type: string, description: "one of sftrail.study.validation.FIGURE_KINDS, with the keys it needs"}
             caption: {type: string}
             set: {type: string}

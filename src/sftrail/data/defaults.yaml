@@ -1,0 +1,147 @@
+# sftrail's model defaults: the physical model (paper Table 1 and docs/model.md) and the
+# numerics, shipped with the package. SI units throughout, except speeds (km/h) and angles
+# (degrees), which are converted at the edge. Every `sftrail` command starts from this file;
+# `--config FILE` merges a user's file over it key by key and `--set section.key=value`
+# overrides one value. A study's config/config.yaml overrides it for the workflow's jobs only.
+
+constants:
+  gravity: 9.81                  # m s-2
+  water_density: 1025.0          # kg m-3, sea water
+
+sea:
+  state: operational             # operational | rough | calm | regular
+  states:                        # JONSWAP sea states (paper section 3 and 4)
+    operational: {significant_wave_height: 3.0, peak_period: 5.0}   # m, s
+    rough: {significant_wave_height: 9.0, peak_period: 7.0}         # m, s
+  regular: {wave_height: 3.0, wave_period: 5.0}                     # m, s (crest to trough)
+  heading: 90.0                  # deg, wave direction to tunnel axis; 90 = beam sea
+  spectrum_form: dnv             # dnv (JONSWAP scaled to Hs) | printed-hz | printed-rad (paper Eqs. 8-11 as printed)
+  peak_enhancement: 3.3          # JONSWAP gamma
+  spectral_width_below: 0.07     # JONSWAP sigma for f <= fp
+  spectral_width_above: 0.09     # JONSWAP sigma for f > fp
+  frequency_min: 0.02            # Hz, lowest wave component
+  frequency_max: 1.0             # Hz, highest wave component
+  repeat_period: 1024.0          # s, 1/frequency step: one grid for every case (paired seeds)
+  load_truncation: 1.0e-6        # drop components carrying this fraction of the load amplitude
+  ramp_time: 30.0                # s, waves fade in at the start of the pre-run
+
+hydrodynamics:
+  added_mass_coefficient: 1.0    # Ca, circular cylinder in potential flow
+  drag_coefficient: 0.55         # Cd, SFT tubes (Jin and Kim)
+  drag_tolerance: 0.01           # relative change of b that ends the linearisation iteration
+  drag_max_iterations: 8
+
+tunnel:
+  length: 1500.0                 # m
+  depth: 60.0                    # m, still water level to tube axis (or crown, below)
+  depth_reference: axis          # axis | crown: the point of the tube tunnel.depth is measured to
+  seabed_clearance: 40.0         # m, tube axis to seabed; water depth = depth + clearance
+  youngs_modulus: 3.0e10         # N m-2
+  second_moment_of_area: 7.8e3   # m4
+  outer_diameter: 23.0           # m
+  mass_per_length: 3.7e5         # kg m-1
+  mooring_stiffness: 1.17e8      # N m-1 per mooring station (vertical spring)
+  mooring_spacing: 100.0         # m; null = no tunnel, the same track on rigid ground
+  damping_ratio: 0.025           # Rayleigh damping of the tube
+  damping_frequency_ratio: 2.0   # Rayleigh anchors: first dry tube mode f1 and this times f1
+
+vehicle:                         # whole vehicle; the model halves it (one rail line)
+  carbody_mass: 43862.5          # kg
+  bogie_mass: 2400.0             # kg
+  wheelset_mass: 1850.0          # kg
+  carbody_pitch_inertia: 1.65e6  # kg m2
+  bogie_pitch_inertia: 1.31e3    # kg m2
+  primary_stiffness: 1.9e5       # N m-1 per axle box
+  primary_damping: 4.0e4         # N s m-1 per axle box
+  secondary_stiffness: 1.18e5    # N m-1 per bogie side
+  secondary_damping: 1.3e4       # N s m-1 per bogie side
+  bogie_semi_distance: 8.75      # m
+  wheelset_semi_distance: 1.25   # m
+  wheel_radius: 0.43             # m
+  suspension_per: side           # side: Table 1's k, c per axle box / bogie side | wheelset: per wheelset / bogie
+
+train:                           # cars of the vehicle above, one behind the other (docs/model.md, "Trains")
+  cars: 1                        # 1: the paper's single vehicle
+  car_spacing: 25.0              # m, centre to centre of neighbouring carbodies
+  carbody_masses: []             # kg per car from the head, whole vehicle; empty: vehicle.carbody_mass for every car
+  coupling: independent          # independent | coupled: a vertical spring and damper between neighbouring carbody ends
+  coupler_stiffness: 1.0e6       # N m-1, whole coupler (illustrative; no source gives one for this train)
+  coupler_damping: 1.0e4         # N s m-1, whole coupler
+
+track:                           # one rail line
+  rail_youngs_modulus: 2.06e11   # N m-2
+  rail_second_moment_of_area: 3.217e-5  # m4
+  rail_mass_per_length: 60.64    # kg m-1
+  pad_stiffness: 6.0e7           # N m-1 per rail seat
+  pad_damping: 5.0e4             # N s m-1
+  sleeper_spacing: 0.6           # m
+  sleeper_mass: 170.0            # kg, half sleeper
+  ballast_mass: 340.0            # kg per rail seat
+  ballast_stiffness: 1.2e8       # N m-1
+  ballast_damping: 6.0e4         # N s m-1
+  subgrade_stiffness: 1.9e9      # N m-1, ties the ballast to the tube (or to rigid ground)
+  subgrade_damping: 1.0e5        # N s m-1
+
+contact:
+  hertz_coefficient: 4.57e-8     # G = coefficient * R**exponent, m N^(-2/3) (conical tread)
+  hertz_radius_exponent: -0.149
+
+irregularity:
+  spectrum: german-low           # german-low | german-high | harmonic | defect | none
+  spectra:                       # German high-speed spectrum (Zhai), one-sided in rad/m
+    german-low: {roughness: 4.032e-7, cutoff_high: 0.8246, cutoff_low: 0.0206}
+    german-high: {roughness: 1.080e-6, cutoff_high: 0.8246, cutoff_low: 0.0206}
+  band_in: space                 # space: the band below in wavelengths, a property of the track (docs/model.md);
+                                 # time: in frequencies met by the train, its wavelengths v/f (the paper's time history)
+  wavelength_min: 1.0            # m, band_in space
+  wavelength_max: 120.0          # m, band_in space
+  repeat_length: 4096.0          # m, band_in space: 1/wavenumber step, one grid for every case
+  frequency_min: 0.46296296296296297   # Hz, band_in time: the longest wavelength v/f_min (120 m at 200 km/h)
+  frequency_max: 55.55555555555556     # Hz, band_in time: the shortest wavelength v/f_max (1 m at 200 km/h)
+  repeat_period: 73.728                # s, band_in time: grid 1/T Hz, repeats every v T (4096 m at 200 km/h)
+  fade_in_length: 10.0           # m, raised-cosine fade-in after the tunnel entrance
+  harmonic: {amplitude: 1.0e-4, wavelength: 5.0}      # m, m: r(x) = a cos(2 pi x / wavelength)
+  defect: {amplitude: -1.0e-3, length: 1.0, position: 100.0}   # m (bump > 0, dip < 0), m, m from the entrance
+
+run:
+  speed: 200.0                   # km/h
+  seed: 0
+  pre_run: 600.0                 # s of waves before the vehicle enters
+  train: true                    # false: tunnel and track under waves for `duration`
+  duration: 600.0                # s, only without the train
+  observation_spacing: 48.0      # m, tube observation points every this far ...
+  extra_points: [800.0]          # ... plus these (m)
+  points: null                   # explicit list of points (m) replaces the two above
+
+numerics:
+  solver: fast                   # fast | reference (docs/model.md): same model, other discretisation
+  contact_tolerance: 1.0e-10     # m, paper Eq. 20
+  contact_max_iterations: 50
+  divergence_limit: 1.0          # m: a vehicle displacement beyond this stops the run as diverged
+  memory_limit: null             # bytes a command may plan to use (estimated before work); null: half the machine's
+  reference:                     # the paper's discretisation, unchanged
+    time_step: 1.0e-4            # s, passage (paper: 1e-4)
+    pre_run_time_step: 0.05      # s, pre-run without the vehicle (sub-hertz content)
+    no_train_time_step: 0.005    # s, runs without the train
+    wave_load_time_step: 0.01    # s, wave loads sampled at this step, linear in between
+    rail_element_length: 0.2     # m (paper: 0.2), must divide the sleeper spacing
+    tunnel_element_length: 0.2   # m (paper: 0.2)
+    track_margin: 10.0           # m of track beyond the vehicle at both ends
+  fast:                          # chosen by the convergence study in docs/performance.md
+    time_step: 5.0e-4            # s, vehicle and track window
+    tube_time_step: 5.0e-3       # s, tube response to the train (a multiple of time_step)
+    wave_grid_step: 0.05         # s, steady wave response sampled here, cubic Hermite in between
+    rail_element_length: 0.2     # m, rail elements of the travelling track window
+    tunnel_element_length: 5.0   # m, tube elements
+    track_margin: 5.0            # m, the track window reaches this far beyond the vehicle
+
+indices:                         # ride comfort and running safety of every run (docs/model.md)
+  sperling_segment: 5.0          # s, Sperling Wz of each segment this long; the worst is reported
+  sperling_limits: [2.5, 2.75, 3.0]        # Wz grades excellent / good / acceptable (GB/T 5599)
+  weighted_rms_limits: [0.315, 0.63]       # m s-2, ISO 2631-1 Annex C: not / a little uncomfortable
+  wheel_load_reduction_limits: [0.6, 0.8]  # dP/P: allowable / dangerous
+
+output:
+  rate: 200.0                    # Hz, time series sampling (maxima use every solver step)
+  wave_rate: 10.0                # Hz, `sftrail waves` elevation sampling
+  compression_level: 4           # zlib level of the NetCDF variables
