@@ -113,3 +113,23 @@ def test_labels_name_any_factor():
     assert factors.legend("irregularity.spectrum", "german-high") == "irregularity = german-high"
     with pytest.raises(ConfigError):
         factors.factor("colour")
+
+
+def test_one_number_parser_reads_what_python_writes_and_nothing_else():
+    """config.as_number: every float written by repr (and every int) reads back exactly; flags,
+    None, lists and words are not numbers."""
+    import math
+
+    from hypothesis import given, strategies as st
+
+    from sftrail.config import as_number
+
+    @given(st.floats(allow_nan=False) | st.integers(-10**12, 10**12))
+    def reads_back(value):
+        assert as_number(value) == float(value)
+        assert as_number(repr(value)) == float(value)
+
+    reads_back()
+    assert math.isnan(as_number("nan"))
+    for not_a_number in (True, False, None, [1.0], "high", "", "1,2"):
+        assert as_number(not_a_number) is None

@@ -15,7 +15,7 @@ import time
 import numpy as np
 
 from .version import __version__
-from .config import ConfigError, load_config, set_value
+from .config import ConfigError, as_number, load_config, numbers, set_value
 from .params import Model
 
 EXIT_USAGE = 2
@@ -179,10 +179,7 @@ def resolve(args) -> Model:
         if args.irregularity is not None:
             _assign(cfg, "irregularity.spectrum", args.irregularity, "--irregularity", given)
         if args.points is not None:
-            try:
-                cfg["run"]["points"] = [float(p) for p in args.points.split(",") if p.strip()]
-            except ValueError:
-                raise ConfigError("--points", args.points, "must be comma-separated numbers (m)") from None
+            cfg["run"]["points"] = numbers(args.points, "--points", "must be comma-separated numbers (m)")
         if args.no_train:
             cfg["run"]["train"] = False
         elif args.duration is not None:
@@ -281,29 +278,26 @@ def _positive_int(raw, option):
 def _levels(raw, option, unit):
     """'a,b,c' or 'start:stop:step' (stop included) as positive numbers."""
     allowed = f"must be positive numbers in {unit}: a,b,c or start:stop:step"
-    try:
-        if ":" in raw:
-            start, stop, step = (float(v) for v in raw.split(":"))
-            if not step > 0 or stop < start:
-                raise ConfigError(option, raw, allowed)
-            from .analysis.design import grid
+    if ":" in raw:
+        bounds = numbers(raw.replace(":", ","), option, allowed)
+        if len(bounds) != 3 or raw.count(":") != 2:
+            raise ConfigError(option, raw, allowed)
+        start, stop, step = bounds
+        if not step > 0 or stop < start:
+            raise ConfigError(option, raw, allowed)
+        from .analysis.design import grid
 
-            values = grid(start, stop, step)
-        else:
-            values = np.array([float(v) for v in raw.split(",") if v.strip()])
-    except ValueError:
-        raise ConfigError(option, raw, allowed) from None
+        values = grid(start, stop, step)
+    else:
+        values = np.array(numbers(raw, option, allowed))
     if values.size == 0 or not np.all(np.isfinite(values)) or np.any(values <= 0):
         raise ConfigError(option, raw, allowed)
     return np.round(values, 9)
 
 
 def _positive_float(raw, option):
-    try:
-        value = float(raw)
-    except ValueError:
-        raise ConfigError(option, raw, "must be a number > 0") from None
-    if not value > 0:
+    value = as_number(raw)
+    if value is None or not value > 0:
         raise ConfigError(option, raw, "must be a number > 0")
     return value
 

@@ -117,21 +117,42 @@ def config_hash(cfg: dict) -> str:
 
 # --- typed access with clear errors -------------------------------------------------------
 
+def as_number(value) -> float | None:
+    """The number ``value`` reads as: an int, a float or a string of one (``"2.5e-4"``, ``"inf"``)
+    as a float; ``None`` for anything else, flags included. The one parser of numbers in text
+    (configuration values, command-line options, levels in run paths)."""
+    if isinstance(value, bool):
+        return None
+    if isinstance(value, (int, float)):
+        return float(value)
+    if isinstance(value, str):
+        try:
+            return float(value)
+        except ValueError:
+            return None
+    return None
+
+
+def numbers(raw: str, option: str, allowed: str) -> list[float]:
+    """A comma-separated list of finite numbers (``"25,50,100"``); ConfigError naming ``option``."""
+    values = [as_number(part) for part in raw.split(",") if part.strip()]
+    if any(v is None or not math.isfinite(v) for v in values):
+        raise ConfigError(option, raw, allowed)
+    return values  # type: ignore[return-value]
+
+
 def number(cfg: dict, key: str, *, minimum: float | None = None, maximum: float | None = None,
            positive: bool = False, integer: bool = False, allow_none: bool = False):
     """The value at dotted ``key`` as float (or int), checked against the given bounds."""
     value = lookup(cfg, key)
     if value is None and allow_none:
         return None
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        if isinstance(value, str):
-            try:
-                value = float(value)
-            except ValueError:
-                raise ConfigError(key, value, "must be a number") from None
-        else:
-            raise ConfigError(key, value, "must be a number")
-    if not math.isfinite(value):
+    read = as_number(value)
+    if read is None:
+        raise ConfigError(key, value, "must be a number")
+    if not isinstance(value, int):
+        value = read
+    if not math.isfinite(read):
         raise ConfigError(key, value, "must be a finite number")
     if integer:
         if float(value) != int(value):

@@ -16,7 +16,7 @@ import re
 from dataclasses import dataclass
 
 from . import keys
-from .config import ConfigError, lookup
+from .config import ConfigError, as_number, lookup
 
 PAPER = ("sea", "heading", "speed", "mooring_spacing", "depth")
 LAND = "none"  # the mooring-spacing level of the land track (no tunnel)
@@ -95,11 +95,8 @@ def path_label(name: str, value) -> str:
         return LAND
     if isinstance(value, bool):
         return "true" if value else "false"
-    if isinstance(value, str):
-        try:
-            value = float(value)
-        except ValueError:
-            return value
+    if isinstance(value, str) and as_number(value) is None:
+        return value
     return f"{float(value):{'.12g' if is_extra(name) else 'g'}}"
 
 
@@ -110,11 +107,8 @@ def level_of(name: str, written):
         return math.inf
     if isinstance(written, bool):
         return written
-    if isinstance(written, str):
-        try:
-            return float(written)
-        except ValueError:
-            return written
+    if isinstance(written, str) and as_number(written) is None:
+        return written
     return float(written)
 
 
@@ -158,14 +152,8 @@ def check_level(cfg: dict, key: str, value, where: str) -> None:
 
 
 def _is_number(value) -> bool:
-    if isinstance(value, (int, float)):
-        return math.isfinite(value)
-    if isinstance(value, str):
-        try:
-            return math.isfinite(float(value))
-        except ValueError:
-            return False
-    return False
+    number = as_number(value)
+    return number is not None and math.isfinite(number)
 
 
 def _kind(default) -> str:
