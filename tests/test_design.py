@@ -28,7 +28,7 @@ def model(**overrides):
 
 def airy_vertical_velocity(amplitude, omega, depth, water_depth, g):
     """|w| = a w sinh(k (h - d)) / sinh(k h), k from w^2 = g k tanh(k h), written out here."""
-    k = np.array([brentq(lambda k: g * k * np.tanh(k * water_depth) - w**2, 1e-8, 10 * w**2 / g + 1)
+    k = np.array([brentq(lambda k, w=w: g * k * np.tanh(k * water_depth) - w**2, 1e-8, 10 * w**2 / g + 1)
                   for w in omega])
     return amplitude * omega * np.sinh(k * (water_depth - depth)) / np.sinh(k * water_depth)
 

@@ -7,7 +7,7 @@ from scipy.optimize import brentq
 
 from sftrail.numerics import beam, newmark
 from sftrail.model import contact
-from sftrail.solvers import fast
+from sftrail.solvers.fast import builders, cache, kernel
 
 G = 5.18e-8  # m N^-2/3, the wheel's Hertz constant
 
@@ -122,13 +122,12 @@ def test_the_kernel_cache_is_dropped_when_a_part_changes(monkeypatch, tmp_path):
     class Function:
         _cache = Cache()
 
-    monkeypatch.setattr(fast, "_kernel", Function())
-    monkeypatch.setattr(fast, "_CACHED", (Function(), Function()))
-    assert fast.refresh_cache() is True and len(flushed) == 2          # no stamp yet: dropped
-    assert fast.refresh_cache() is False and len(flushed) == 2         # in step: kept
-    assert (tmp_path / fast.STAMP).read_text() == fast.parts_digest()
-    monkeypatch.setattr(fast, "parts_digest", lambda: "a part changed")
-    assert fast.refresh_cache() is True and len(flushed) == 4
+    functions = (Function(), Function())
+    assert cache.refresh(functions) is True and len(flushed) == 2          # no stamp yet: dropped
+    assert cache.refresh(functions) is False and len(flushed) == 2         # in step: kept
+    assert (tmp_path / cache.STAMP).read_text() == cache.parts_digest()
+    assert cache.refresh(functions, digest="a part changed") is True and len(flushed) == 4
+    assert cache.refresh(kernel.CACHED) is False   # the real kernel's stamp, written at import, holds
 
 
 @pytest.mark.parametrize("coupling", ["coupled", "independent"])
@@ -150,15 +149,19 @@ def test_the_vehicle_parts_march_a_train_as_newmark_does(coupling):
     p_of = lambda t: amplitude * np.sin(2 * np.pi * 7.0 * t + phase) * (t > 0)  # noqa: E731
     q = np.zeros(vm.gravity_load.size)
     mass = np.diag(vm.mass).copy()
-    train = fast.Train(vm.wheel_dofs, vm.carbody_dofs, vm.bounce_dofs, inverse, compliance, mass,
-                       np.ascontiguousarray(vm.damping), vm.gravity_load.copy(), q.copy(), np.zeros(q.size),
-                       np.zeros(q.size), q.copy(), q[vm.carbody_dofs].copy(), 1.0, coupling == "independent")
-    steps = fast.Steps(n_steps, dt, nm.coefficients(), 1, 0.0, np.zeros(w), 0.0, 1.0, 1, nm.coefficients())
-    scratch = [np.empty(q.size) for _ in range(5)]
+    train = kernel.Train(
+        wheel_dofs=vm.wheel_dofs, carbody_dofs=vm.carbody_dofs, bounce_dofs=vm.bounce_dofs, effective_inverse=inverse,
+        compliance=compliance, mass=mass, damping=np.ascontiguousarray(vm.damping), gravity=vm.gravity_load.copy(),
+        q=q.copy(), qd=np.zeros(q.size), qdd=np.zeros(q.size), q_start=q.copy(), carbody0=q[vm.carbody_dofs].copy(),
+        limit=1.0, independent=coupling == "independent")
+    steps = kernel.Steps(n=n_steps, dt=dt, newmark=nm.coefficients(), stride=1, speed=0.0, offsets=np.zeros(w),
+                         wave_t0=0.0, wave_step=1.0, substeps=1, tube_newmark=nm.coefficients())
+    work = kernel.scratch(window_dofs=1, tube_dofs=1, vehicle_dofs=q.size, wheels=w, points=0, sleepers=0, block=1)
     marched = [q.copy()]
     for step in range(1, n_steps + 1):
-        fast._free_vehicle(steps, train, *scratch[:3], scratch[3])
-        assert fast._finish_vehicle(steps, train, scratch[3], p_of(step * dt), scratch[4]) == -1
+        kernel._free_vehicle(steps, train, work)
+        work.p[:] = p_of(step * dt)
+        assert kernel._finish_vehicle(steps, train, work) == -1
         marched.append(train.q.copy())
     b = np.zeros((q.size, w))
     b[vm.wheel_dofs, np.arange(w)] = 1.0
@@ -179,9 +182,9 @@ def test_the_windows_inverse_band_holds_the_inverse_to_its_reach():
     chol = BandedCholesky(newmark.Newmark(5e-4).effective(win.stiffness, win.damping, win.mass))
     dense = np.linalg.inv(newmark.Newmark(5e-4).effective(win.stiffness, win.damping, win.mass).toarray())
     middle = win.rail_rows[win.rail_rows.shape[0] // 2]
-    reach = fast._reach(chol, middle[middle >= 0])
+    reach = builders._reach(chol, middle[middle >= 0])
     assert 0 < reach < win.n // 4                         # a band, not the whole matrix
-    band = fast._band_of_inverse(chol, reach, chunk=37)   # chunks that do not divide n
+    band = builders._band_of_inverse(chol, reach, chunk=37)   # chunks that do not divide n
     i, d = np.indices(band.shape)
     j = i + d - reach
     inside = (j >= 0) & (j < win.n)

@@ -104,7 +104,7 @@ def test_numerical_error_exits_3_and_writes_nothing(tmp_path, monkeypatch):
     def diverge(model, exc, log=None):
         raise NumericalError("response became non-finite by t = 1.0 s")
 
-    monkeypatch.setattr(fast, "passage", diverge)  # the CLI's handling is under test, not the solver
+    monkeypatch.setattr(fast.builders, "passage", diverge)  # the CLI's handling is under test, not the solver
     out = tmp_path / "run.nc"
     assert cli.main(["simulate", "-o", str(out), *SHORT]) == 3
     assert list(tmp_path.iterdir()) == []

@@ -5,7 +5,6 @@ workflow tests run a few of the same refusals through the real Snakemake."""
 import copy
 import subprocess
 import sys
-from pathlib import Path
 
 import pytest
 import yaml

@@ -226,7 +226,7 @@ def test_figure_code_includes_the_sftrail_modules_it_imports():
     scripts = ROOT / "workflow/scripts"
     files = {p.split("/")[-1] for p in code_files(scripts / "figures/boxplot.py", [scripts / "figures", scripts])}
     assert {"boxplot.py", "tables.py", "style.py", "logs.py", "factors.py", "keys.py", "config.py"} <= files
-    assert not files & {"fast.py", "reference.py", "history.py"}     # not imported by boxplots
+    assert not files & {"kernel.py", "builders.py", "reference.py", "history.py"}     # not imported by boxplots
 
 
 DRAG = {"sea": ["operational"], "heading": [90], "speed": [200], "mooring_spacing": [50, 100], "depth": [60],

@@ -166,7 +166,7 @@ def _sea_options(cfg, args, given):
 def resolve(args) -> Model:
     """Configuration from the file, the --set overrides, then the named options."""
     cfg = load_config(args.config, args.set)
-    given = {}  # configuration key -> (option, raw text), to name the option in errors
+    given: dict[str, tuple[str, str]] = {}  # configuration key -> (option, raw text), to name the option in errors
     _sea_options(cfg, args, given)
     if args.command == "simulate":
         for name, key in SIMULATE_KEYS.items():

@@ -14,7 +14,9 @@ import hashlib
 import json
 import math
 from importlib import resources
+from collections.abc import Iterable
 from pathlib import Path
+from typing import Any
 
 import yaml
 
@@ -28,7 +30,7 @@ STUDY_SECTION = "study"
 _LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
-def parse_yaml(text: str):
+def parse_yaml(text: str) -> Any:
     """``yaml.safe_load`` of ``text``, by libyaml when available."""
     return yaml.load(text, Loader=_LOADER)
 
@@ -117,7 +119,7 @@ def config_hash(cfg: dict) -> str:
 
 # --- typed access with clear errors -------------------------------------------------------
 
-def as_number(value) -> float | None:
+def as_number(value: object) -> float | None:
     """The number ``value`` reads as: an int, a float or a string of one (``"2.5e-4"``, ``"inf"``)
     as a float; ``None`` for anything else, flags included. The one parser of numbers in text
     (configuration values, command-line options, levels in run paths)."""
@@ -142,7 +144,7 @@ def numbers(raw: str, option: str, allowed: str) -> list[float]:
 
 
 def number(cfg: dict, key: str, *, minimum: float | None = None, maximum: float | None = None,
-           positive: bool = False, integer: bool = False, allow_none: bool = False):
+           positive: bool = False, integer: bool = False, allow_none: bool = False) -> Any:
     """The value at dotted ``key`` as float (or int), checked against the given bounds."""
     value = lookup(cfg, key)
     if value is None and allow_none:
@@ -169,7 +171,7 @@ def number(cfg: dict, key: str, *, minimum: float | None = None, maximum: float 
     return value
 
 
-def choice(cfg: dict, key: str, allowed) -> str:
+def choice(cfg: dict, key: str, allowed: Iterable[Any]) -> Any:
     value = lookup(cfg, key)
     allowed = list(allowed)
     if value not in allowed:
@@ -184,7 +186,7 @@ def flag(cfg: dict, key: str) -> bool:
     return value
 
 
-def lookup(cfg: dict, key: str):
+def lookup(cfg: dict, key: str) -> Any:
     node = cfg
     for part in key.split("."):
         if not isinstance(node, dict) or part not in node:

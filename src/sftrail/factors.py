@@ -119,7 +119,7 @@ def variant(overrides: dict) -> str:
 
 def parse_variant(text: str) -> list[tuple[str, str]]:
     """(key, level label) pairs of a variant path part, in path order."""
-    return [tuple(part.split("=", 1)) for part in text.split("/") if part]
+    return [(key, label) for key, _, label in (part.partition("=") for part in text.split("/") if part)]
 
 
 VARIANT_PATTERN = r"(/[a-z][a-z0-9_]*(\.[A-Za-z0-9_-]+)+=[A-Za-z0-9_.+-]+)*"

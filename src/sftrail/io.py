@@ -195,7 +195,7 @@ def _is_series(name: str, dims, dtype) -> bool:
 def _write_xarray(ds, tmp: str, compression_level: int) -> None:
     encoding = {}
     for name, var in ds.variables.items():
-        enc = {"zlib": compression_level > 0, "complevel": compression_level} if var.ndim else {}
+        enc: dict[str, object] = {"zlib": compression_level > 0, "complevel": compression_level} if var.ndim else {}
         if var.ndim and _is_series(name, var.dims, var.dtype):
             enc["dtype"] = TIME_SERIES_DTYPE
         encoding[name] = enc
@@ -206,7 +206,7 @@ def _write_netcdf4(ds: Dataset, tmp: str, compression_level: int) -> None:
     import netCDF4
 
     with netCDF4.Dataset(tmp, "w", format="NETCDF4") as nc:
-        sizes = {}
+        sizes: dict[str, int] = {}
         for var in ds.variables.values():
             for dim, n in zip(var.dims, var.data.shape):
                 if sizes.setdefault(dim, n) != n:
@@ -224,8 +224,8 @@ def _write_netcdf4(ds: Dataset, tmp: str, compression_level: int) -> None:
             else:
                 raise TypeError(f"variable {name} has unsupported dtype {data.dtype}")
             compress = bool(var.dims) and compression_level > 0
-            out = nc.createVariable(name, dtype, var.dims, zlib=compress,
-                                    complevel=compression_level if compress else 4)
+            out = nc.createVariable(name, dtype, var.dims, zlib=compress,  # type: ignore[call-overload]
+                                    complevel=compression_level if compress else 4)  # (the stubs want a literal level)
             attrs = dict(var.attrs)
             # non-dimension coordinates (e.g. element_x) are named by the CF attribute
             aux = [c for c, cv in ds.coords.items() if c not in cv.dims and name in ds.data_vars

@@ -141,7 +141,7 @@ def factors(model: Model) -> dict:
         "sea": model.sea.name,
         "heading": float(np.round(np.degrees(model.sea.heading), 9)),
         "speed": float(np.round(model.run.speed / KMH, 9)),
-        "mooring_spacing": float(t.mooring_spacing) if t.present else float("inf"),
+        "mooring_spacing": float("inf") if t.mooring_spacing is None else float(t.mooring_spacing),
         "depth": t.nominal_depth,
     }
     return {registry.factor(name).attribute: value for name, value in levels.items()}

@@ -84,6 +84,13 @@ class Tunnel:
     def present(self) -> bool:
         return self.mooring_spacing is not None
 
+    @property
+    def spacing(self) -> float:
+        """m, the mooring spacing of a tunnel that is present (the land track has none)."""
+        if self.mooring_spacing is None:
+            raise ValueError("the land track has no moorings (tunnel.mooring_spacing is null)")
+        return self.mooring_spacing
+
 
 @dataclass(frozen=True)
 class Vehicle:
@@ -263,7 +270,7 @@ class Model:
 
     def as_attributes(self) -> dict:
         """Flat ``group.name`` -> value map of every parameter (SI), for NetCDF attributes."""
-        out = {}
+        out: dict[str, object] = {}
         for group in ("sea", "hydro", "tunnel", "vehicle", "train", "track", "contact", "irregularity",
                       "run", "numerics", "output", "indices"):
             _flatten(asdict(getattr(self, group)), group, out)

@@ -20,7 +20,7 @@ from .version import __version__
 from .io import atomic_file
 
 # the modules that hold compiled (numba) functions: the workflow's compile job depends on them
-COMPILED_MODULES = ("numerics/banded", "numerics/beam", "model/contact", "solvers/fast", "model/hydrodynamics",
+COMPILED_MODULES = ("numerics/banded", "numerics/beam", "model/contact", "solvers/fast/kernel", "model/hydrodynamics",
                     "model/irregularity", "numerics/newmark")
 
 # a tiny case: every compiled path is taken, in about a second once compiled

@@ -110,7 +110,7 @@ def tube_answers(model: Model, spacings, limit: float) -> dict[str, float]:
     (m) over ``spacings`` for ``limit`` (0 when even the smallest spacing exceeds it). What a
     sensitivity study of the tunnel evaluates at each sample point, in a second or so."""
     spacings = sorted({float(s) for s in spacings})
-    own = float(model.tunnel.mooring_spacing)
+    own = float(model.tunnel.spacing)
     answer = chart(model, sorted(set(spacings) | {own}), [model.sea.period], limit)
     std = float(answer.displacement_std[list(answer.spacing).index(own), 0])
     # the model's own spacing serves its std only: it is not a candidate of the grid

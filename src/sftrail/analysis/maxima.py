@@ -52,6 +52,8 @@ def train_deflection(model: Model, log=None):
     """Time (s) and tube displacement (time, point), m, of a passage in a calm sea on a smooth track."""
     calm = calm_model(model)
     run = fast.passage(calm, excitation(calm), log=log).passage
+    if run is None:
+        raise ValueError("train_deflection needs a passage: run.train is false")
     return run.time, run.sft_displacement
 
 

@@ -44,7 +44,7 @@ WAVENUMBER_LIMIT = 150.0   # rad/m, of the moving-load integral (the integrand f
 WAVENUMBER_POINTS = 100_001   # 3e-3 rad/m apart: the integral to 1e-10 (six times as many agree)
 
 
-def support_stiffness(track: Track, omega: float) -> complex:
+def support_stiffness(track: Track, omega: float | np.ndarray) -> complex | np.ndarray:
     """Dynamic stiffness (N/m) at a rail seat: pad, half sleeper, ballast spring and mass, subgrade
     to rigid ground, in series and with their masses (the track of Eqs. 15-16 at one sleeper)."""
     w = omega

@@ -210,7 +210,7 @@ class Study:
         clash = sorted(set(dict(study.fixed)) & set(study.keys))
         if clash:
             raise ConfigError(f"{where}.set", clash, "are inputs of the study: set or vary a key, not both")
-        study.unit  # the sampler's own checks (method, size, inputs) now, not at the first job
+        study.unit  # noqa: B018  the sampler's own checks (method, size, inputs) now, not at the first job
         return study
 
     @property
@@ -233,7 +233,7 @@ class Study:
         table = values(self.inputs, self.unit)
         out = []
         for row in table:
-            point = {}
+            point: dict[str, float] = {}
             for inp, value in zip(self.inputs, row):
                 if inp.distribution == "integer":
                     point[inp.key] = int(value)
@@ -242,7 +242,7 @@ class Study:
             out.append(point)
         return out
 
-    def distribution_rows(self) -> np.ndarray:
+    def distribution_rows(self) -> np.ndarray | None:
         """Rows of the sample that are draws from the inputs' joint distribution: Saltelli's A and B
         matrices (the first and last row of each base point's block); None for Morris (a grid)."""
         if self.method != "sobol":

@@ -198,7 +198,7 @@ class Evaluator:
         self.datasets = datasets
         self._model = model
         self._model_cache = None
-        self._deterministic = {}
+        self._deterministic: dict = {}
         self.words = words
         self.seed = seed
         self.resamples = resamples

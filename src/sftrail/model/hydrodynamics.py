@@ -13,6 +13,7 @@ and drag matrices (Eq. 7a, 7b); the rest is the excitation (Eq. 7c).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numba import njit
@@ -48,7 +49,7 @@ def linearised_drag(cd: float, rho: float, diameter: float, sigma_relative) -> n
 class DragIteration:
     """The end of the drag linearisation: the caller's response computed with ``drag``."""
 
-    response: object
+    response: Any             # what the caller's ``respond`` returned
     drag: np.ndarray          # b per element, N s/m^2
     iterations: int
     change: float             # last relative change of b

@@ -44,9 +44,16 @@ class Structure:
     def n_track(self) -> int:
         return self.track.n_dofs
 
+    @property
+    def tube_mesh(self) -> tube.TubeMesh:
+        """The tube's mesh, of a structure with a tube (the land track has none)."""
+        if self.mesh is None:
+            raise ValueError("the land track has no tube mesh")
+        return self.mesh
+
     def tube_rows(self) -> np.ndarray:
         """Solver rows of the tube-local DOFs (-1 where pinned)."""
-        return self.position[self.n_track:self.n_track + self.mesh.n_dofs]
+        return self.position[self.n_track:self.n_track + self.tube_mesh.n_dofs]
 
     def embed_tube(self, matrix: sp.spmatrix) -> sp.csr_matrix:
         """A tube-local matrix placed into solver order (pinned DOFs dropped)."""

@@ -56,8 +56,8 @@ def tube_mesh(tunnel: Tunnel, element_length: float) -> TubeMesh:
 
 def mooring_positions(tunnel: Tunnel) -> np.ndarray:
     """Mooring stations at multiples of the spacing, strictly inside the tube, m."""
-    n = int(np.floor(tunnel.length / tunnel.mooring_spacing - 1e-9))
-    return tunnel.mooring_spacing * np.arange(1, n + 1)
+    n = int(np.floor(tunnel.length / tunnel.spacing - 1e-9))
+    return tunnel.spacing * np.arange(1, n + 1)
 
 
 def point_springs(x, stiffness: float, mesh: TubeMesh) -> sp.csr_matrix:

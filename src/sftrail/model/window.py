@@ -56,13 +56,13 @@ def track_window(track: Track, element_length: float, n_bays: int) -> TrackWindo
     e = mesh.elements_per_bay
     n_nodes = mesh.n_rail_elements + 1
     # bay order: for each sleeper j, its rail nodes j*e .. j*e+e-1, then sleeper j, ballast j
-    order = []
+    bays: list[int] = []
     for s in range(mesh.n_sleepers):
         nodes = range(s * e, min(s * e + e, n_nodes))
         for node in nodes:
-            order += [2 * node, 2 * node + 1]
-        order += [int(mesh.sleeper_dof(s)), int(mesh.ballast_dof(s))]
-    order = np.array(order)
+            bays += [2 * node, 2 * node + 1]
+        bays += [int(mesh.sleeper_dof(s)), int(mesh.ballast_dof(s))]
+    order = np.array(bays)
     held = np.isin(order, [0, 1, 2 * (n_nodes - 1), 2 * (n_nodes - 1) + 1])
     kept = order[~held]
     row_of = -np.ones(mesh.n_dofs, dtype=int)

@@ -9,6 +9,7 @@ point, so round-off scales with the step's change rather than with the displacem
 
 from __future__ import annotations
 
+from collections import namedtuple
 from dataclasses import dataclass
 
 import numpy as np
@@ -16,6 +17,10 @@ from numba import njit
 
 BETA = 0.25
 GAMMA = 0.5
+
+# the scheme as the compiled steps see it: the coefficients of A and of the history terms, the
+# step dt (s) and gamma
+Coefficients = namedtuple("Coefficients", "a0 a1 a2 a3 a4 a5 dt gamma")
 
 
 @dataclass(frozen=True)
@@ -68,16 +73,17 @@ class Newmark:
         _end_of_step_each(self.coefficients(), u, v, a, u1, v1, a1)
         return v1.reshape(shape), a1.reshape(shape)
 
-    def coefficients(self) -> np.ndarray:
-        """[a0, a1, a2, a3, a4, a5, dt, gamma]: the compiled steps' view of the scheme."""
-        return np.array([self.a0, self.a1, self.a2, self.a3, self.a4, self.a5, self.dt, self.gamma])
+    def coefficients(self) -> Coefficients:
+        """The compiled steps' view of the scheme (floats)."""
+        return Coefficients(a0=float(self.a0), a1=float(self.a1), a2=float(self.a2), a3=float(self.a3),
+                            a4=float(self.a4), a5=float(self.a5), dt=float(self.dt), gamma=float(self.gamma))
 
 
 @njit(cache=True, nogil=True, inline="always")
 def end_of_step(coefficients, u, v, a, u1):
     """(velocity, acceleration) at the end of a step from (u, v, a) to the displacement u1: the
     one Newmark update of both solvers (``coefficients`` as ``Newmark.coefficients``)."""
-    a0, a2, a3, dt, gamma = coefficients[0], coefficients[2], coefficients[3], coefficients[6], coefficients[7]
+    a0, a2, a3, dt, gamma = coefficients.a0, coefficients.a2, coefficients.a3, coefficients.dt, coefficients.gamma
     acc = a0 * (u1 - u) - a2 * v - a3 * a
     return v + dt * ((1.0 - gamma) * a + gamma * acc), acc
 

@@ -61,7 +61,8 @@ class TubeSystem:
     @cached_property
     def bands(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Lower band storage (banded.lower_band) of stiffness, mass and structural damping."""
-        return tuple(banded.lower_band(a, self.bandwidth) for a in (self.stiffness, self.mass, self.damping))
+        k, m, c = (banded.lower_band(a, self.bandwidth) for a in (self.stiffness, self.mass, self.damping))
+        return k, m, c
 
     @cached_property
     def _drag_band_map(self) -> sp.csr_matrix:

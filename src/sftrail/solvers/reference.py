@@ -26,11 +26,11 @@ import numpy as np
 
 from ..model import contact, hydrodynamics, vehicle, waves
 from ..numerics.banded import BandedCholesky, InverseColumns
-from ..errors import ContactConvergenceError, NumericalError
 from ..model.excitation import Excitation
 from ..numerics.newmark import Newmark
 from ..params import Model
 from .records import Passage, Solution, TubeHistory, output_stride
+from .setup import contact_failed, diverged, empty_records, non_finite, passage_of, passage_setup
 from ..model.structure import TUBE_SHARE, Structure, build
 
 CHUNK = 256  # time steps of wave load evaluated at once
@@ -48,7 +48,7 @@ class WaveLoad:
             return
         ci = hydrodynamics.inertia_force_coefficient(model.hydro.added_mass_coefficient,
                                                       model.sea.water_density, t.outer_diameter)
-        mesh = structure.mesh
+        mesh = structure.tube_mesh
         q = hydrodynamics.load_amplitudes(loads, 0.0, mesh.element_length, mesh.n_elements, drag, ci,
                                           t.depth, t.water_depth, share=TUBE_SHARE)
         rows = structure.tube_rows()
@@ -118,7 +118,7 @@ def integrate_structure(structure, drag, load: WaveLoad, state: StructureState, 
             if observe is not None:
                 observe(step, u, v, a)
         if not np.all(np.isfinite(u)):
-            raise NumericalError(f"structure response became non-finite at t = {times[-1]:.3f} s")
+            raise non_finite(times[-1])
     return StructureState(u, v, a)
 
 
@@ -126,7 +126,7 @@ class RelativeVelocityStats:
     """Running mean and variance of u - dw/dt at tube element midpoints (for Eq. 4)."""
 
     def __init__(self, model: Model, structure: Structure, loads: waves.WaveField):
-        mesh = structure.mesh
+        mesh = structure.tube_mesh
         t = model.tunnel
         self.field = loads
         amp = hydrodynamics.element_velocity_amplitudes(loads, mesh.midpoints, t.depth, t.water_depth)
@@ -178,21 +178,17 @@ def passage(model: Model, structure: Structure, exc: Excitation, pre: PreRun, lo
     ref = num.reference
     dt = ref.time_step
     speed = model.run.speed
-    vm = vehicle.train_matrices(model.vehicle, model.train, model.sea.gravity)
-    g_hertz = model.contact.hertz_constant
-    offsets = vm.wheel_offsets - vm.wheel_offsets[0]       # first wheelset at x = 0
-    w_count, cars = offsets.size, vm.carbody_dofs
-    duration = (model.tunnel.length + model.train.span(model.vehicle)) / speed
-    n_steps = int(np.ceil(duration / dt - 1e-9))
-    stride = output_stride(dt, model.output.rate)
+    setup = passage_setup(model, dt)
+    vm, g_hertz, offsets = setup.train, setup.hertz, setup.offsets
+    w_count, cars = setup.wheels, vm.carbody_dofs
+    duration, n_steps, stride = setup.duration, setup.steps, setup.stride
     t_waves0 = model.run.pre_run
 
     k, c, m = _matrices(structure, pre.drag)
     nm = Newmark(dt)
     solver = BandedCholesky(nm.effective(k, c, m))
     load = WaveLoad(model, structure, exc.loads, pre.drag)
-    points = np.asarray(model.run.points)
-    tube_op = structure.tube_operator(points)
+    tube_op = structure.tube_operator(setup.points)
 
     # static equilibrium at entry: the wheel loads follow from the train's statics on level supports
     loads = vm.static_wheel_loads
@@ -213,30 +209,18 @@ def passage(model: Model, structure: Structure, exc: Excitation, pre: PreRun, lo
     h = hq[vm.wheel_dofs]                                  # wheel compliance, m/N
     force = loads.copy()
 
-    n_out = n_steps // stride + 1
-    rec_t = np.zeros(n_out)
-    rec_zc = np.zeros((n_out, cars.size))
-    rec_ac = np.zeros((n_out, cars.size))
-    rec_sft = np.zeros((n_out, points.size))
-    rec_zw = np.zeros((n_out, w_count))
-    rec_p = np.zeros((n_out, w_count))
+    rec = empty_records(setup, force)
 
     def record(slot, time):
-        rec_t[slot] = time
-        rec_zc[slot] = q[cars] - carbody0
-        rec_ac[slot] = qdd[cars]
-        rec_sft[slot] = tube_op @ u
-        rec_zw[slot] = q[vm.wheel_dofs]
-        rec_p[slot] = force
+        rec.t[slot] = time
+        rec.zc[slot] = q[cars] - carbody0
+        rec.ac[slot] = qdd[cars]
+        rec.sft[slot] = tube_op @ u
+        rec.zw[slot] = q[vm.wheel_dofs]
+        rec.p[slot] = force
 
     record(0, 0.0)
-    max_zc = np.zeros(cars.size)
-    max_ac = np.zeros(cars.size)
-    max_sft = np.abs(tube_op @ u)
-    p_max = force.copy()
-    p_min = force.copy()
-    loss_steps = np.zeros(w_count, dtype=np.int64)
-    loss_events = np.zeros(w_count, dtype=np.int64)
+    rec.max_sft[:] = np.abs(tube_op @ u)
     in_contact = np.ones(w_count, dtype=bool)
     worst_iterations = 0
     tol = num.contact_tolerance
@@ -277,9 +261,7 @@ def passage(model: Model, structure: Structure, exc: Excitation, pre: PreRun, lo
             iteration, change = contact.solve_contacts(gap, compliance, g_rail, hq, p, g_hertz, tol,
                                                        num.contact_max_iterations, block, jac, res, dp)
             if iteration == contact.NOT_CONVERGED:
-                raise ContactConvergenceError(
-                    f"contact iteration did not reach {tol:g} m in {num.contact_max_iterations} "
-                    f"iterations at t = {t1:.5f} s (last change {change:.3g} m)")
+                raise contact_failed(model, t1, change)
             worst_iterations = max(worst_iterations, iteration)
             u1 = u0
             for slot, weight in zip(slots.ravel(), (p[:, None] * w).ravel()):
@@ -290,30 +272,21 @@ def passage(model: Model, structure: Structure, exc: Excitation, pre: PreRun, lo
             qd, qdd = nm.update(q, qd, qdd, q1)
             q = q1
             force = p
-            np.maximum(max_zc, np.abs(q[cars] - carbody0), out=max_zc)
-            np.maximum(max_ac, np.abs(qdd[cars]), out=max_ac)
-            np.maximum(max_sft, np.abs(tube_op @ u), out=max_sft)
-            contact.count_lift_off(p, p_max, p_min, loss_steps, loss_events, in_contact)
+            np.maximum(rec.max_zc, np.abs(q[cars] - carbody0), out=rec.max_zc)
+            np.maximum(rec.max_ac, np.abs(qdd[cars]), out=rec.max_ac)
+            np.maximum(rec.max_sft, np.abs(tube_op @ u), out=rec.max_sft)
+            contact.count_lift_off(p, rec.p_max, rec.p_min, rec.loss_steps, rec.loss_events, in_contact)
             if step % stride == 0:
                 record(step // stride, t1)
         if not (np.all(np.isfinite(u)) and np.all(np.isfinite(q))):
-            raise NumericalError(f"response became non-finite at t = {times[-1]:.4f} s")
+            raise non_finite(times[-1])
         bounce = np.abs((q - q_start)[vm.bounce_dofs])  # from the static place; pitch is in radians
         if bounce.max() > num.divergence_limit:
-            raise NumericalError(f"the run diverged: a vehicle displacement of {bounce.max():.3g} m by "
-                                 f"t = {times[-1]:.4f} s exceeds numerics.divergence_limit = {num.divergence_limit:g} m")
+            raise diverged(model, bounce.max(), times[-1])
         if log:
             elapsed = clock.perf_counter() - started
             log(f"passage t = {times[-1]:.2f} / {duration:.2f} s ({elapsed:.0f} s elapsed)")
-    n_rec = n_steps // stride + 1
-    return Passage(
-        time=rec_t[:n_rec], carbody_displacement=rec_zc[:n_rec], carbody_acceleration=rec_ac[:n_rec],
-        sft_displacement=rec_sft[:n_rec], wheelset_displacement=rec_zw[:n_rec], wheel_rail_force=rec_p[:n_rec],
-        max_carbody_displacement=max_zc, max_carbody_acceleration=max_ac, max_sft_displacement=max_sft,
-        max_wheel_rail_force=p_max, min_wheel_rail_force=p_min,
-        contact_loss_duration=loss_steps * dt, contact_loss_events=loss_events,
-        contact_iterations_max=worst_iterations, static_wheel_load=loads.copy(), steps=n_steps,
-    )
+    return passage_of(rec, setup, worst_iterations, loads.copy())
 
 
 def no_train(model: Model, structure: Structure, exc: Excitation, pre: PreRun) -> TubeHistory:
@@ -345,7 +318,7 @@ def modes(model: Model, count: int, wet: bool):
     structure = build(model)
     m = structure.mass + (structure.added_mass if wet else 0)
     freqs, vecs = natural_frequencies(structure.stiffness, m, count)
-    x = structure.mesh.nodes
+    x = structure.tube_mesh.nodes
     return freqs, x, normalised_shapes((structure.tube_operator(x) @ vecs).T), structure
 
 

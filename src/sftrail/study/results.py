@@ -5,8 +5,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from . import integrity
+
+if TYPE_CHECKING:
+    import xarray as xr
 
 
 @dataclass(frozen=True)
@@ -25,14 +29,14 @@ class Results:
         """Every run file under ``results/runs``, sorted."""
         return sorted(p for p in (self.root / "runs").rglob("*.nc") if not p.name.startswith("."))
 
-    def aggregate(self, name: str):
+    def aggregate(self, name: str) -> xr.Dataset:
         """The aggregate ``name`` as an xarray.Dataset in memory (the file closed)."""
         path = self.root / "aggregate" / f"{name}.nc"
         if not path.is_file():
             raise FileNotFoundError(f"{path}: no aggregate {name!r}; the tree has: {', '.join(self.aggregates) or 'none'}")
         return self.open(path)
 
-    def open(self, path):
+    def open(self, path: str | Path) -> xr.Dataset:
         """Any NetCDF file of the tree as an xarray.Dataset in memory, after its integrity check."""
         import xarray as xr
 

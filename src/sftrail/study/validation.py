@@ -155,7 +155,7 @@ def check_figure(model: dict, study: Mapping[str, Any], name: str, spec: Mapping
     """A figure's kind is known, its entry has the keys the kind needs and no others, and the set,
     sea or spacing it names exists."""
     where = f"study.figures.{name}"
-    kind = FIGURE_KINDS.get(spec.get("kind"))
+    kind = FIGURE_KINDS.get(str(spec.get("kind")))
     if kind is None:
         raise ConfigError(f"{where}.kind", spec.get("kind"), "must be one of " + ", ".join(FIGURE_KINDS))
     missing = [key for key in COMMON_FIGURE_KEYS + kind.required if key not in spec]
@@ -210,7 +210,7 @@ def check_sensitivity(model: dict, name: str, spec: Mapping[str, Any],
     sea. About a second for thousands of points, so the workflow runs it only for a target that
     needs the study."""
     where = f"study.sensitivity.{name}"
-    study = sensitivity.Study.from_spec(name, spec)
+    study = sensitivity.Study.from_spec(name, dict(spec))
     for sea in study.seas:
         if sea not in model["sea"]["states"]:
             raise ConfigError(f"{where}.sea", sea, "is not a JONSWAP sea state of sea.states")
