@@ -29,6 +29,18 @@ def model(*overrides: str, quick: bool = True) -> Model:
     return Model.from_config(load_config(None, (QUICK if quick else []) + list(overrides)))
 
 
+def peak_kb(*args: str) -> list:
+    """[exit code, stderr, peak resident memory (kB)] of one sftrail process (measured from a
+    fresh parent, so that no other child's peak counts)."""
+    import json
+
+    probe = ("import json, resource, subprocess, sys; "
+             "p = subprocess.run([sys.executable, '-m', 'sftrail', *sys.argv[1:]], capture_output=True, text=True); "
+             "print(json.dumps([p.returncode, p.stderr, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss]))")
+    out = subprocess.run([sys.executable, "-c", probe, *args], capture_output=True, text=True, check=True)
+    return json.loads(out.stdout)
+
+
 def run_cli(*args: str, check: bool = False) -> subprocess.CompletedProcess:
     proc = subprocess.run([sys.executable, "-m", "sftrail", *args], capture_output=True, text=True)
     if check and proc.returncode != 0:

@@ -2,8 +2,6 @@
 
 import os
 import stat
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -12,7 +10,7 @@ import xarray as xr
 
 import sftrail
 
-from conftest import quick_args, run_cli
+from conftest import peak_kb, quick_args, run_cli
 
 RUN_VARIABLES = {
     "carbody_displacement": ("time", "car"), "carbody_acceleration": ("time", "car"),
@@ -224,29 +222,31 @@ def test_compile_runs_every_compiled_path_and_records_it(tmp_path):
 
 # ---- cost before work ---------------------------------------------------------------------
 
-def _peak_kb(*args):
-    """Exit code, stderr and the peak resident memory (kB) of one sftrail process."""
-    import json
-
-    probe = ("import json, resource, subprocess, sys; "
-             "p = subprocess.run([sys.executable, '-m', 'sftrail', *sys.argv[1:]], capture_output=True, text=True); "
-             "print(json.dumps([p.returncode, p.stderr, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss]))")
-    out = subprocess.run([sys.executable, "-c", probe, *args], capture_output=True, text=True, check=True)
-    return json.loads(out.stdout)
-
-
 @pytest.mark.parametrize("args, driver", [
     (["simulate", "--no-train", "--duration", "1e9"], "records"),     # a 30-year record
-    (["simulate", "--length", "1e7"], "passage wave grid"),         # a 10,000 km tunnel
+    (["simulate", "--length", "1e7", "--points", "5e6"], "passage wave grid"),   # a 10,000 km tunnel
     (["waves", "--duration", "1e13"], "wave record"),
     (["simulate", "--set", "numerics.memory_limit=1e6"], "passage wave grid"),   # a limit below the default run
+    (["simulate", "--set", "irregularity.wavelength_min=1e-6"], "irregularity profile"),   # 22 TB of profile
 ])
 def test_a_runaway_input_is_refused_before_work_in_one_line(tmp_path, args, driver):
     out = tmp_path / "x.nc"
-    code, stderr, peak = _peak_kb(args[0], "-o", str(out), "-q", *args[1:])
+    code, stderr, peak = peak_kb(args[0], "-o", str(out), "-q", *args[1:])
     lines = stderr.strip().splitlines()
     assert code == 2 and len(lines) == 1, stderr
     assert "numerics.memory_limit" in lines[0] and f"({driver} " in lines[0], lines[0]
+    assert peak < 300_000 and list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("args", [
+    ["--set", "numerics.fast.time_step=1e-9"],                      # 2.7e10 steps of a few kB each
+    ["--solver", "reference", "--set", "run.pre_run=1e7"],         # a pre-run of four months
+])
+def test_a_runaway_loop_is_refused_before_work_in_one_line(tmp_path, args):
+    code, stderr, peak = peak_kb("simulate", "-o", str(tmp_path / "x.nc"), "-q", *args)
+    lines = stderr.strip().splitlines()
+    assert code == 2 and len(lines) == 1, stderr
+    assert "numerics.step_limit" in lines[0] and "solver time steps" in lines[0], lines[0]
     assert peak < 300_000 and list(tmp_path.iterdir()) == []
 
 
@@ -260,7 +260,7 @@ def test_the_memory_estimate_grows_as_the_run_does(tmp_path):
 
     peaks, estimates = [], []
     for duration in (1000, 3000):
-        code, stderr, peak = _peak_kb("simulate", "-o", str(tmp_path / "r.nc"), "-q", "--no-train",
+        code, stderr, peak = peak_kb("simulate", "-o", str(tmp_path / "r.nc"), "-q", "--no-train",
                                       "--duration", str(duration))
         assert code == 0, stderr
         peaks.append(peak * 1024.0)

@@ -8,7 +8,6 @@ and one line naming it. A failed run leaves no output file.
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import sys
 import time
 
@@ -230,25 +229,11 @@ def _check_output_path(path) -> None:
 
 
 def _check_cost(args, model, records=None, rate=None) -> None:
-    """Refuse, before any allocation, a command whose estimated memory (sftrail.cost) is above
-    numerics.memory_limit: one line with what it would need, what drives it and the limit."""
+    """Refuse, before any allocation, a command over its memory or step limit (sftrail.study.cost)."""
     from .study import cost
 
-    if args.command == "simulate":
-        estimate = cost.simulate(model)
-    elif args.command == "waves":
-        estimate = cost.waves(model, model.run.duration)
-    elif args.command == "maxima":
-        estimate = cost.maxima(model, records, rate)
-    elif args.command in ("spectral", "design", "modes"):
-        estimate = cost.simulate(dataclasses.replace(model, run=dataclasses.replace(model.run, train=False,
-                                                                                     duration=0.0)))
-    else:
-        return
-    limit = cost.memory_limit(model)
-    if estimate.memory > limit:
-        raise ConfigError("numerics.memory_limit", cost.size_text(limit),
-                          f"{args.command} would need {estimate.describe()}; raise the limit to allow it")
+    if args.command in cost.COMMANDS:
+        cost.check(model, args.command, records=records, rate=rate)
 
 
 def _check_record_rate(model) -> None:

@@ -109,6 +109,7 @@ KEYS: dict[str, tuple[str, str, str]] = {
     "numerics.contact_max_iterations": ("1", "contact iterations allowed", "iterations"),
     "numerics.divergence_limit": ("m", "divergence limit", "limit"),
     "numerics.memory_limit": ("B", "memory a command may plan to use", "memory limit"),
+    "numerics.step_limit": ("1", "solver time steps a command may plan", "step limit"),
     "numerics.reference.time_step": ("s", "reference solver time step", "$\\Delta t$"),
     "numerics.reference.pre_run_time_step": ("s", "reference pre-run time step", "$\\Delta t_{pre}$"),
     "numerics.reference.no_train_time_step": ("s", "reference no-train time step", "$\\Delta t_{no train}$"),

@@ -231,6 +231,7 @@ class Numerics:
     contact_max_iterations: int
     divergence_limit: float       # m, |vehicle displacement| that stops a run as diverged
     memory_limit: float | None    # bytes a command may plan to use (sftrail.cost); None: half the machine's
+    step_limit: float             # solver time steps a command may plan (sftrail.cost)
     reference: ReferenceNumerics
     fast: FastNumerics
 
@@ -429,7 +430,15 @@ def _contact(cfg):
     coefficient = number(cfg, "contact.hertz_coefficient", positive=True)
     exponent = number(cfg, "contact.hertz_radius_exponent")
     radius = number(cfg, "vehicle.wheel_radius", positive=True)
-    return Contact(hertz_constant=coefficient * radius ** exponent)
+    try:
+        constant = coefficient * radius ** exponent
+    except OverflowError:
+        constant = math.inf
+    if not (math.isfinite(constant) and constant > 0):
+        raise ConfigError("contact.hertz_radius_exponent", exponent,
+                          f"gives a Hertz constant G = {coefficient:g} R^{exponent:g} that is not a finite positive "
+                          f"number at vehicle.wheel_radius = {radius:g} m")
+    return Contact(hertz_constant=constant)
 
 
 def time_band(frequency_min: float, frequency_max: float, repeat_period: float, speed: float):
@@ -485,6 +494,9 @@ def _irregularity(cfg):
     )
 
 
+MAX_POINTS = 10_000   # observation points along the tube: every step records each
+
+
 def _run(cfg):
     length = number(cfg, "tunnel.length", positive=True)
     raw = lookup(cfg, "run.points")
@@ -493,6 +505,10 @@ def _run(cfg):
         extra = lookup(cfg, "run.extra_points") or []
         if not isinstance(extra, list):
             raise ConfigError("run.extra_points", extra, "must be a list of positions in m")
+        if length / spacing > MAX_POINTS:
+            raise ConfigError("run.observation_spacing", spacing,
+                              f"gives {length / spacing:.3g} observation points on the {length:g} m tube; at most "
+                              f"{MAX_POINTS} (each is a column of every record)")
         points = [spacing * i for i in range(1, int(length / spacing) + 1) if spacing * i < length]
         points += [float(p) for p in extra if 0.0 < float(p) < length]
         if not points:
@@ -505,8 +521,11 @@ def _run(cfg):
             if isinstance(p, bool) or not isinstance(p, (int, float)) or not (0.0 < p < length):
                 raise ConfigError("run.points", p, f"each point must be a number in (0, {length:g}) m")
             points.append(float(p))
+    speed = number(cfg, "run.speed", positive=True) * KMH
+    if not speed > 0:   # a speed so small it is zero in m/s
+        raise ConfigError("run.speed", lookup(cfg, "run.speed"), "must be > 0 km/h")
     return Run(
-        speed=number(cfg, "run.speed", positive=True) * KMH,
+        speed=speed,
         seed=number(cfg, "run.seed", minimum=0, integer=True),
         pre_run=number(cfg, "run.pre_run", minimum=0.0),
         train=flag(cfg, "run.train"),
@@ -518,7 +537,7 @@ def _run(cfg):
 def _element_length(cfg, key, divides: float, divides_name: str):
     value = number(cfg, key, positive=True)
     ratio = divides / value
-    if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
+    if not math.isfinite(ratio) or abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
         raise ConfigError(key, value, f"must divide {divides_name}={divides:g} m into whole elements")
     return value
 
@@ -545,7 +564,8 @@ def _numerics(cfg):
     )
     dt = number(cfg, fast + "time_step", positive=True, maximum=0.01)
     tube_dt = number(cfg, fast + "tube_time_step", positive=True, maximum=0.1)
-    if tube_dt < dt * (1 - 1e-9) or abs(tube_dt / dt - round(tube_dt / dt)) > 1e-6:
+    ratio = tube_dt / dt
+    if not math.isfinite(ratio) or tube_dt < dt * (1 - 1e-9) or abs(ratio - round(ratio)) > 1e-6:
         raise ConfigError(fast + "tube_time_step", tube_dt,
                           f"must be a whole multiple of numerics.fast.time_step={dt:g} s")
     fast_numerics = FastNumerics(
@@ -561,6 +581,7 @@ def _numerics(cfg):
         contact_max_iterations=number(cfg, "numerics.contact_max_iterations", minimum=1, integer=True),
         divergence_limit=number(cfg, "numerics.divergence_limit", positive=True),
         memory_limit=number(cfg, "numerics.memory_limit", positive=True, allow_none=True),
+        step_limit=number(cfg, "numerics.step_limit", positive=True),
         reference=reference, fast=fast_numerics,
     )
 

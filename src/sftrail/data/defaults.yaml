@@ -119,6 +119,7 @@ numerics:
   contact_max_iterations: 50
   divergence_limit: 1.0          # m: a vehicle displacement beyond this stops the run as diverged
   memory_limit: null             # bytes a command may plan to use (estimated before work); null: half the machine's
+  step_limit: 1.0e8              # solver time steps a command may plan (the default passage: 5.5e4 fast, 2.8e5 reference)
   reference:                     # the paper's discretisation, unchanged
     time_step: 1.0e-4            # s, passage (paper: 1e-4)
     pre_run_time_step: 0.05      # s, pre-run without the vehicle (sub-hertz content)

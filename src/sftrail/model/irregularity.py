@@ -92,13 +92,42 @@ class Profile:
         return out
 
 
-def band(irr: Irregularity):
-    """Spatial angular frequencies (rad/m) of the components and their spacing."""
+def band_indices(irr: Irregularity) -> tuple[float, float, float]:
+    """(first, last, d_omega): the components lie at k d_omega, k = first..last (rad/m; the
+    indices as whole floats, which stay finite or inf for any input)."""
     d_omega = 2.0 * np.pi / irr.repeat_length
     lo = 2.0 * np.pi / irr.wavelength_max
     hi = 2.0 * np.pi / irr.wavelength_min
-    k = np.arange(int(np.ceil(lo / d_omega - 1e-9)), int(np.floor(hi / d_omega + 1e-9)) + 1)
-    return k, d_omega
+    return float(np.ceil(lo / d_omega - 1e-9)), float(np.floor(hi / d_omega + 1e-9)), d_omega
+
+
+def band(irr: Irregularity):
+    """Spatial angular frequencies (rad/m) of the components and their spacing."""
+    first, last, d_omega = band_indices(irr)
+    return np.arange(int(first), int(last) + 1), d_omega
+
+
+def component_count(irr: Irregularity) -> float:
+    """Components of the band (phases are drawn for each, whatever the profile), without making
+    it (a float: inf where an input is absurd, for the cost to refuse)."""
+    first, last, _ = band_indices(irr)
+    return max(0.0, last - first + 1.0)
+
+
+def profile_size(irr: Irregularity) -> float:
+    """Samples of the profile ``realise`` makes (the random one's inverse FFT has this length),
+    without making it (a float, like ``component_count``)."""
+    if irr.kind == "harmonic":
+        return float(POINTS_PER_HARMONIC)
+    if irr.kind == "defect":
+        return float(np.ceil(irr.repeat_length / (irr.defect_length / POINTS_PER_DEFECT)))
+    with np.errstate(over="ignore"):
+        return float(2.0 ** np.ceil(np.log2(irr.repeat_length / irr.wavelength_min * POINTS_PER_SHORTEST_WAVELENGTH)))
+
+
+def profile_samples(irr: Irregularity) -> int:
+    """``profile_size`` as the length of the array it sizes."""
+    return int(profile_size(irr))
 
 
 def harmonic(irr: Irregularity) -> Profile:
@@ -112,7 +141,7 @@ def defect(irr: Irregularity) -> Profile:
     """A raised cosine of height ``amplitude`` over [position, position + length], zero elsewhere
     over one repeat length (after which it would repeat)."""
     spacing = irr.defect_length / POINTS_PER_DEFECT
-    n = int(np.ceil(irr.repeat_length / spacing))
+    n = profile_samples(irr)
     s = (np.arange(n) * spacing - irr.defect_position) / irr.defect_length
     inside = (s >= 0.0) & (s <= 1.0)
     values = np.where(inside, 0.5 * irr.amplitude * (1.0 - np.cos(2.0 * np.pi * np.clip(s, 0.0, 1.0))), 0.0)
@@ -128,7 +157,7 @@ def realise(irr: Irregularity, rng: np.random.Generator) -> Profile:
         return harmonic(irr)
     if irr.kind == "defect":
         return defect(irr)
-    n = int(2 ** np.ceil(np.log2(irr.repeat_length / irr.wavelength_min * POINTS_PER_SHORTEST_WAVELENGTH)))
+    n = profile_samples(irr)
     if not irr.present:
         return Profile(irr.repeat_length / n, np.zeros(n), irr.fade_in_length)
     amplitude = np.sqrt(2.0 * german_spectrum(k * d_omega, irr.roughness, irr.cutoff_high, irr.cutoff_low) * d_omega)

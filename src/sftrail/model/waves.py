@@ -171,12 +171,25 @@ class WaveField:
         return 1j * self.omega * self.amplitude * transfer * np.exp(1j * self.phase)
 
 
+def grid_indices(sea: Sea) -> tuple[float, float]:
+    """(first, last): the component frequencies are k/repeat_period, k = first..last (Hz; the
+    indices as whole floats, which stay finite or inf for any input)."""
+    df = 1.0 / sea.repeat_period
+    with np.errstate(over="ignore", divide="ignore"):
+        return float(np.ceil(sea.frequency_min / df - 1e-9)), float(np.floor(sea.frequency_max / df + 1e-9))
+
+
+def component_count(sea: Sea) -> float:
+    """Wave components of the frequency grid (the size of every per-component array), without
+    making it (a float: inf where an input is absurd, for the cost to refuse)."""
+    first, last = grid_indices(sea)
+    return max(0.0, last - first + 1.0)
+
+
 def frequency_grid(sea: Sea) -> np.ndarray:
     """The fixed component frequencies (Hz): multiples of 1/repeat_period inside the band."""
-    df = 1.0 / sea.repeat_period
-    first = int(np.ceil(sea.frequency_min / df - 1e-9))
-    last = int(np.floor(sea.frequency_max / df + 1e-9))
-    return np.arange(first, last + 1) * df
+    first, last = grid_indices(sea)
+    return np.arange(int(first), int(last) + 1) * (1.0 / sea.repeat_period)
 
 
 def realise(sea: Sea, rng: np.random.Generator, water_depth: float) -> WaveField:

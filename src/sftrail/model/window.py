@@ -37,9 +37,15 @@ class TrackWindow:
     shift_source: np.ndarray      # row after a move <- row before it (-1: new, at rest)
 
 
+def bays_size(span: float, margin: float, spacing: float) -> float:
+    """Bays so that [last wheel - margin, first wheel + margin] always lies inside the window (a
+    float: inf where an input is absurd, for the cost to refuse)."""
+    return float(np.ceil((span + 2.0 * margin) / spacing - 1e-9)) + 1.0
+
+
 def bays_needed(span: float, margin: float, spacing: float) -> int:
-    """Bays so that [last wheel - margin, first wheel + margin] always lies inside the window."""
-    return int(np.ceil((span + 2.0 * margin) / spacing - 1e-9)) + 1
+    """``bays_size`` as the count the window is built with."""
+    return int(bays_size(span, margin, spacing))
 
 
 def track_window(track: Track, element_length: float, n_bays: int) -> TrackWindow:

@@ -77,6 +77,10 @@ def record_rate(model) -> float:
     return 1.0 / (output_stride(dt, model.output.rate) * dt)
 
 
+MAX_STRIDE = 2**62   # steps between samples where the rate is all but zero (one sample, the first)
+
+
 def output_stride(dt: float, rate: float) -> int:
     """Solver steps per output sample: the output rate, at most the solver's."""
-    return max(1, int(round(1.0 / (rate * dt))))
+    product = rate * dt
+    return max(1, int(round(min(1.0 / product, MAX_STRIDE)))) if product > 0 else MAX_STRIDE

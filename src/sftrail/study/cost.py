@@ -1,20 +1,30 @@
 """What a command will cost, before it starts: the memory of its largest arrays and its steps.
 
-A run's arrays grow with the tube's length (its degrees of freedom times the sea's components),
-the passage or record duration (time samples times the channels recorded) and, in the fast
-solver's passage, the tube's wave response on its time grid. The estimate counts those arrays
-(float64, complex128 where complex, the intermediate of each product once) from the inputs
-alone, above the interpreter and the compiled code (about 200 MB, which no input changes). It is
-meant to refuse the runaway input (a 10,000 km tunnel, a 30-year record) before a byte is
-allocated, not to budget a run to the megabyte: for the default run it is ~20 MB where the
-process's peak is ~220 MB.
+Every array a run makes is sized by a count the model's own modules give without making it:
+the sea's components (``waves.component_count``), the irregularity's components and profile
+samples (``irregularity.component_count``, ``profile_size``), the tube's and the track
+window's degrees of freedom, the train's (ten per car), the record's samples and channels, and
+the solver's time steps. The estimate multiplies those counts into the arrays they size
+(float64, complex128 where complex, the intermediate of each product once), above the
+interpreter and the compiled code (about 200 MB, which no input changes), and counts the steps
+of every time loop (the passage, the reference's pre-run at each drag iteration, a record
+without the train). It is meant to refuse the runaway input (a 10,000 km tunnel, a 30-year
+record, a nanosecond step, a micrometre irregularity) before a byte is allocated, not to budget
+a run to the megabyte: an upper bound, ~70 MB for the default run, whose process peaks ~25 MB
+above the ~200 MB every command starts with (tests/test_cost.py checks the bound on a sample).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import os
 from dataclasses import dataclass
 
+from ..model import irregularity as irregularities
+from ..model import vehicle
+from ..model import waves as sea_waves
+from ..model.window import bays_size
+from ..errors import ConfigError
 from ..params import Model
 
 BYTES = 8                  # float64
@@ -22,6 +32,10 @@ COMPLEX = 16               # complex128
 DOFS_PER_NODE = 2          # beam elements: displacement and rotation
 RECORD_COPIES = 2          # the record and its float32 copy at the write, with margin
 CHUNK = 4096              # time samples evaluated at once where records are built in chunks
+INVERSE_CHUNK = 512       # columns of the window's inverse solved at once (fast.builders)
+TRAIN_MATRIX_COPIES = 8   # the train's stiffness, damping, mass, effective matrix, inverse and copies
+PROFILE_BYTES = COMPLEX * 2 + BYTES   # per profile sample: its spectrum, the inverse FFT, the values
+PHASE_BYTES = BYTES * 4   # per irregularity component: wavenumber, phase, amplitude, coefficient
 LIMIT_SHARE = 0.5          # of the machine's memory, when numerics.memory_limit is null
 
 
@@ -31,22 +45,34 @@ DRIVEN_BY = {
     "passage wave grid": "tunnel.length, run.speed, numerics.fast.wave_grid_step",
     "records": "the record's duration (tunnel.length / run.speed, or run.duration) x output.rate x run.points",
     "record phasors": "the sea's components",
-    "reference matrices": "tunnel.length / numerics.reference element lengths",
+    "reference matrices": "tunnel.length / numerics.reference.rail_element_length (and tunnel_element_length)",
     "wave record": "the duration x output.wave_rate",
     "wave phasors": "the sea's components",
     "phasors": "the sea's components",
+    "irregularity profile": "irregularity.repeat_length / irregularity.wavelength_min (or the defect's length)",
+    "irregularity components": "irregularity.repeat_length / irregularity.wavelength_min",
+    "train matrices": "train.cars (ten degrees of freedom a car, dense matrices)",
+    "track window": "the train's span / numerics.fast.rail_element_length",
+}
+
+# the inputs the steps grow with, by solver
+STEPS_DRIVEN_BY = {
+    "fast": "the passage's duration (tunnel.length and the train's span / run.speed) / numerics.fast.time_step",
+    "reference": "the passage's duration / numerics.reference.time_step, run.pre_run / "
+                 "numerics.reference.pre_run_time_step at each drag iteration, run.duration / "
+                 "numerics.reference.no_train_time_step",
 }
 
 
 @dataclass(frozen=True)
 class Cost:
     memory: float                      # bytes, the arrays the estimate counts
-    steps: int                         # solver time steps (0: none, a frequency-domain answer)
+    steps: float                       # solver time steps (0: none, a frequency-domain answer)
     drivers: tuple[tuple[str, float], ...]   # (what, bytes), largest first
 
     def describe(self) -> str:
         parts = ", ".join(f"{what} {size_text(size)}" for what, size in self.drivers[:2])
-        steps = f" and {self.steps:,} solver steps" if self.steps else ""
+        steps = f" and {self.steps:,.0f} solver steps" if self.steps else ""
         return f"about {size_text(self.memory)} ({parts}){steps}; {self.drivers[0][0]} grows with {DRIVEN_BY[self.drivers[0][0]]}"
 
 
@@ -74,8 +100,7 @@ def memory_limit(model: Model) -> float:
 
 def components(model: Model) -> float:
     """Wave components on the grid (the load truncation only drops some): an upper bound."""
-    sea = model.sea
-    return max(1.0, (sea.frequency_max - sea.frequency_min) * sea.repeat_period)
+    return max(1.0, sea_waves.component_count(model.sea))
 
 
 def tube_dofs(model: Model) -> float:
@@ -94,10 +119,20 @@ def simulate(model: Model) -> Cost:
     drivers = {}
     n_tube = tube_dofs(model)
     drivers["tube wave response"] = n_tube * components(model) * COMPLEX * 2
+    irr = model.irregularity
+    drivers["irregularity profile"] = irregularities.profile_size(irr) * PROFILE_BYTES
+    drivers["irregularity components"] = irregularities.component_count(irr) * PHASE_BYTES
     if run.train:
         duration = (model.tunnel.length + model.train.span(model.vehicle)) / run.speed
-        wheels = 4 * model.train.cars
+        wheels = vehicle.WHEELSETS * model.train.cars
         channels = 1 + 2 * model.train.cars + points + 2 * wheels
+        drivers["train matrices"] = float(vehicle.N_DOF * model.train.cars) ** 2 * BYTES * TRAIN_MATRIX_COPIES
+        if num.solver == "fast":
+            fast = num.fast
+            sleeper = model.track.sleeper_spacing
+            bay_dofs = DOFS_PER_NODE * sleeper / fast.rail_element_length + 2
+            window = bays_size(model.train.span(model.vehicle), fast.track_margin, sleeper) * bay_dofs
+            drivers["track window"] = window * (INVERSE_CHUNK * 2 + wheels + 16) * BYTES
         if num.solver == "fast" and n_tube:
             grid = duration / num.fast.wave_grid_step + 4
             drivers["passage wave grid"] = grid * (2 * n_tube * BYTES + 2 * n_tube * COMPLEX + components(model) * COMPLEX)
@@ -116,7 +151,9 @@ def simulate(model: Model) -> Cost:
         bandwidth = 2 * DOFS_PER_NODE * (ref.tunnel_element_length / ref.rail_element_length + 2) + 8
         drivers["reference matrices"] = dofs * bandwidth * BYTES * 6   # K, C, M, the factor, its copies
     dt = record_step(model)
-    steps = int(duration / dt) if dt else 0
+    steps = duration / dt if dt else 0.0
+    if num.solver == "reference" and model.tunnel.present:   # the pre-run, at each drag iteration
+        steps += run.pre_run / num.reference.pre_run_time_step * model.hydro.drag_max_iterations
     return _cost(drivers, steps)
 
 
@@ -136,6 +173,40 @@ def maxima(model: Model, records: int, rate: float) -> Cost:
                   "phasors": samples * components(model) * COMPLEX}, 0)
 
 
-def _cost(drivers: dict, steps: int) -> Cost:
+def _cost(drivers: dict, steps: float) -> Cost:
     ranked = tuple(sorted(drivers.items(), key=lambda kv: -kv[1]))
-    return Cost(float(sum(drivers.values())), int(steps), ranked)
+    return Cost(float(sum(drivers.values())), steps, ranked)
+
+
+COMMANDS = ("simulate", "waves", "maxima", "spectral", "design", "modes")
+
+
+def estimate(model: Model, command: str, records: int | None = None, rate: float | None = None) -> Cost:
+    """The cost of ``command`` (one of COMMANDS) on ``model``; ``records`` and ``rate`` (Hz) are
+    `sftrail maxima`'s."""
+    if command == "simulate":
+        return simulate(model)
+    if command == "waves":
+        return waves(model, model.run.duration)
+    if command == "maxima":
+        return maxima(model, int(records or 0), float(rate or 0.0))
+    if command in ("spectral", "design", "modes"):   # the tube alone, no record
+        return simulate(dataclasses.replace(model, run=dataclasses.replace(model.run, train=False, duration=0.0)))
+    raise ValueError(f"no cost estimate for command {command!r}; known: {', '.join(COMMANDS)}")
+
+
+def check(model: Model, command: str, records: int | None = None, rate: float | None = None) -> Cost:
+    """The estimate of ``command``, or ConfigError in one line when its memory is above
+    numerics.memory_limit or its steps above numerics.step_limit: what it would need, what drives
+    it and the limit."""
+    cost = estimate(model, command, records, rate)
+    limit = memory_limit(model)
+    if not cost.memory <= limit:
+        raise ConfigError("numerics.memory_limit", size_text(limit),
+                          f"{command} would need {cost.describe()}; raise the limit to allow it")
+    steps = model.numerics.step_limit
+    if not cost.steps <= steps:
+        raise ConfigError("numerics.step_limit", f"{steps:g}",
+                          f"{command} would take {cost.steps:.3g} solver time steps, which grow with "
+                          f"{STEPS_DRIVEN_BY[model.numerics.solver]}; raise the limit to allow it")
+    return cost
