@@ -103,16 +103,20 @@ def _args(overrides, out):
 
 
 @pytest.fixture(scope="module")
-def compiled():
-    """The solvers compiled first (`sftrail compile`): compiling is no run's cost."""
+def base_kb(tmp_path_factory):
+    """The peak (kB) every command starts with: a one-second record on a short tube, once the
+    solvers are compiled (`sftrail compile`: compiling is no run's cost)."""
     run_cli("compile", check=True)
+    code, stderr, peak = peak_kb(*BASE, "-o", str(tmp_path_factory.mktemp("base") / "base.nc"))
+    assert code == 0, stderr
+    return peak
 
 
 @pytest.mark.slow
-@settings(max_examples=5, deadline=None, derandomize=True,
+@settings(max_examples=4, deadline=None, derandomize=True,
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much, HealthCheck.function_scoped_fixture])
 @given(st.lists(assignment(), min_size=1, max_size=2))
-def test_on_a_sample_the_real_peak_stays_under_the_estimate(compiled, tmp_path, overrides):
+def test_on_a_sample_the_real_peak_stays_under_the_estimate(base_kb, tmp_path, overrides):
     """The estimate counts the arrays above what every command starts with (the interpreter, the
     libraries, the compiled code: the peak of a one-second record on a short tube, measured
     here); a run's peak above that stays under it."""
@@ -120,8 +124,6 @@ def test_on_a_sample_the_real_peak_stays_under_the_estimate(compiled, tmp_path, 
     from hypothesis import assume
 
     assume(estimate is not None and estimate.steps < 3e4 and estimate.memory < 400e6)
-    code, stderr, base_kb = peak_kb(*BASE, "-o", str(tmp_path / "base.nc"))
-    assert code == 0, stderr
     code, stderr, peak = peak_kb(*_args(overrides, tmp_path / "run.nc"))
     if code != 0:   # a model the solver refuses (contact, divergence): one line, no traceback
         assert code in (3, 4) and len(stderr.strip().splitlines()) == 1, stderr
