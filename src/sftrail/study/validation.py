@@ -106,7 +106,7 @@ def check(config: Mapping[str, Any], basedir: str | Path | None = None) -> Check
 
 def resolve_model(config: Mapping[str, Any]) -> dict:
     """The package's defaults with the configuration's model sections over them, as a valid model."""
-    resolved = resolve_mapping({key: value for key, value in config.items() if key != STUDY_SECTION})
+    resolved = resolve_mapping(dict(config))   # resolve_mapping leaves the study section out
     Model.from_config(resolved)
     return resolved
 
