@@ -45,8 +45,9 @@ def test_the_jobs_ran_on_slurm_grouped(cluster_study):
     submitted = len(re.findall(r"has been submitted with SLURM jobid \d+", text))
     finished = len(re.findall(r"^Finished jobid: \d+", text, re.M))
     # every job went through sbatch, the simulations in groups: fewer cluster jobs than jobs
-    # (78 simulations, 4 aggregates, 4 figures, the model and the compilation)
-    assert finished >= 88
+    # (78 simulations in 39 batches of a case's 2 seeds, 4 aggregates, 4 figures, the model and
+    # the compilation; the batches 4 to a cluster job)
+    assert finished >= 49
     assert 5 <= submitted < finished / 2, (submitted, finished)
 
 

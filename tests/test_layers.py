@@ -20,7 +20,7 @@ SRC = Path(__file__).resolve().parents[1] / "src"
 PACKAGE = SRC / "sftrail"
 
 FOUNDATION = {"version", "errors", "config", "params", "keys", "factors"}
-APPLICATION = {"io", "outputs", "cli", "warmup", "api", "__main__"}
+APPLICATION = {"io", "outputs", "cli", "warmup", "api", "batch", "__main__"}
 LAYERS = ["foundation", "numerics", "model", "solvers", "analysis", "study", "application", "package"]
 
 

@@ -14,6 +14,7 @@ import pytest
 import xarray as xr
 import yaml
 
+from sftrail.study import manifest
 from conftest import QUICK_CORE, ROOT, copy_workflow, planned, snakemake
 
 pytestmark = [pytest.mark.workflow, pytest.mark.xdist_group("workflow")]   # the quick study once
@@ -263,7 +264,8 @@ def test_a_set_over_any_model_key_runs_aggregates_and_plots_from_config_alone(tm
     more = {"study": {"sets": {"drag": {**DRAG, "hydrodynamics.drag_coefficient": [0.0, 0.55, 1.2]}},
                       "figures": {"drag": DRAG_FIGURE}}}
     jobs = planned(snakemake(work, "-n", "results/figures/drag.png", extra=more))
-    assert jobs == {"simulate": 2 * 2, "aggregate": 1, "figure": 1}   # 2 spacings x 2 seeds, nothing rerun
+    # the new level's two cases (2 spacings), each one batch of its 2 seeds; nothing rerun
+    assert jobs == {"simulate_batch": 2, "aggregate": 1, "figure": 1}
 
 
 def test_the_trains_study_runs_aggregates_over_cars_and_draws_its_figures(tmp_path):
@@ -376,7 +378,7 @@ def test_the_paper_target_builds_the_statements_and_the_readings_matrix(study):
     assert "The paper, statement by statement" in out.read_text()
     # Figs. 16-18 under the reading (config/band-in-time.yaml): its runs are the reading's
     in_time = yaml.safe_load((ROOT / "config/band-in-time.yaml").read_text())
-    assert "simulate" not in planned(snakemake(study, "-n", "band_in_time", extra=in_time))
+    assert not {"simulate", "simulate_batch"} & set(planned(snakemake(study, "-n", "band_in_time", extra=in_time)))
     snakemake(study, "band_in_time", extra=in_time)
     for name in in_time["study"]["figures"]:
         assert (study / f"results/figures/{name}.png").stat().st_size > 10_000, name
@@ -384,14 +386,15 @@ def test_the_paper_target_builds_the_statements_and_the_readings_matrix(study):
 
 def test_adding_a_seed_runs_only_the_new_jobs(study):
     jobs = planned(snakemake(study, "-n", extra={"study": {"seeds": 3}}))
-    # one new run per case of the study sets (39 cases), nothing rerun
-    assert jobs["simulate"] == 39
+    # one new batch per case of the study sets (39 cases), each of the new seed alone
+    # (tests/test_batch.py: a batch keeps the runs it made); nothing else of the runs' is rerun
+    assert jobs["simulate_batch"] == 39 and "simulate" not in jobs
     assert "modes" not in jobs and "waves" not in jobs
 
 
 def test_changing_a_model_parameter_reruns_what_depends_on_it(study):
     jobs = planned(snakemake(study, "-n", extra={"tunnel": {"damping_ratio": 0.03}}))
-    assert jobs["model_config"] == 1 and jobs["simulate"] == 78
+    assert jobs["model_config"] == 1 and jobs["simulate_batch"] == 39   # the 78 runs, 2 a batch
 
 
 def test_paper_study_lists_its_runs_and_figures(tmp_path):
@@ -399,7 +402,7 @@ def test_paper_study_lists_its_runs_and_figures(tmp_path):
     proc = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--cores", "2"], cwd=work,
                           capture_output=True, text=True)
     jobs = planned(proc)
-    assert jobs["simulate"] == 468
+    assert jobs["simulate_batch"] == 468 // 12 and "simulate" not in jobs   # 39 cases of 12 seeds, a case a job
     assert not {"statements", "aggregate_reading", "paper_page", "readings_matrix", "paper_figure"} & set(jobs)
     assert jobs["figure"] == 28
     assert jobs["design"] == 6 and jobs["spectral"] == 10 and jobs["maxima"] == 14
@@ -411,7 +414,7 @@ def test_factorial_dag_builds(tmp_path):
     proc = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--cores", "2", "factorial"], cwd=tmp_path,
                           capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr[-3000:]
-    assert planned(proc)["simulate"] == 2 * 3 * 4 * 5 * 3 * 12
+    assert planned(proc)["simulate_batch"] == 2 * 3 * 4 * 5 * 3   # a case's 12 seeds a job
 
 
 def test_killed_study_resumes_and_every_file_is_whole(tmp_path):
@@ -520,9 +523,13 @@ def test_a_sensitivity_study_runs_its_points_as_simulate_jobs_and_grows_by_new_p
     new = ({(tuple(sorted(o.items())), s) for o, s in grown.runs(0, factors.path_label)}
            - {(tuple(sorted(o.items())), s) for o, s in screen.runs(0, factors.path_label)})
     jobs = planned(snakemake(work, "-n", *targets, extra={"study": {"sensitivity": bigger}}))
-    # the runs of the new trajectory only; the tube's 16 -> 32 points: its one chunk again
-    assert jobs == {"simulate": len(new), "sensitivity_frequency": 1, "sensitivity_analysis": 2,
+    # the screen's 8 -> 12 points: its one batch again; the tube's 16 -> 32 points: its one chunk again
+    assert jobs == {"sensitivity_batch": 1, "sensitivity_frequency": 1, "sensitivity_analysis": 2,
                     "sensitivity_figure": 4}
+    snakemake(work, "results/sensitivity/screen.nc", extra={"study": {"sensitivity": bigger}})
+    (batch,) = work.glob("results/sensitivity/screen/runs/operational/points0-11.tsv")
+    ran = [row["run"] for row in manifest.read(batch) if row["status"] == manifest.RAN]
+    assert len(ran) == len(set(ran)) == len(new)   # the batch ran the new trajectory's runs, kept the rest
 
 
 def plt_image_is_drawn(path):

@@ -33,7 +33,13 @@ default-resources:
   # slurm_partition: short       # your partition (the cluster's default partition otherwise)
 
 set-resources:
-  simulate:                      # per simulation (a group adds up the runtimes, see below)
+  simulate_batch:                # a case's study.runs_per_job runs (12) in one process
+    mem_mb: 700                  # one run's peak: the runs follow one another (docs/performance.md)
+    runtime: 5
+  sensitivity_batch:             # the same, 12 sample points
+    mem_mb: 700
+    runtime: 5
+  simulate:                      # a single run, when a target asks for one alone
     mem_mb: 700
     runtime: 1
   design:                        # one chart: 25 spacings x 24 peak periods
@@ -43,16 +49,19 @@ set-resources:
     mem_mb: 4000
     runtime: 30
 
-# Thousands of few-second simulations would flood the scheduler one by one: they run in
-# groups, 48 simulations per cluster job (Snakemake groups, one connected component each).
-# With `cores: 1` the jobs of a group run one after another on one core, so a group asks for
-# the largest memory of its jobs and the sum of their runtimes (48 x 1 min), and lasts about
-# 48 x 3.4 s = 3 min. (Without it Snakemake would add up the cores and memory of all 48.)
+# Thousands of simulations would flood the scheduler one by one: a job already runs a case's
+# 12 seeds in one process (study.runs_per_job), and the jobs run in groups, 4 batches (48
+# runs) per cluster job (Snakemake groups, one connected component each). With `cores: 1`
+# the jobs of a group run one after another on one core, so a group asks for the largest
+# memory of its jobs and the sum of their runtimes (4 x 5 min), and lasts about 48 x 1 s.
+# (Without it Snakemake would add up the cores and memory of all of them.)
 groups:
+  simulate_batch: simulations
+  sensitivity_batch: simulations
   simulate: simulations
   spectral: frequency_domain
   figure: figures
 group-components:
-  simulations: 48
+  simulations: 4
   frequency_domain: 20
   figures: 10

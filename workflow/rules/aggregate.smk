@@ -3,10 +3,11 @@
 
 rule aggregate:
     input:
-        lambda w: runs(set_levels(w.name)),
+        lambda w: batched(runs(set_levels(w.name))),
     output:
         "results/aggregate/{name}.nc",
     params:
+        runs=lambda w: runs(set_levels(w.name)),
         statistics=STUDY["statistics"],
         factors=lambda w: extra_factors(set_levels(w.name)),
         overrides={},

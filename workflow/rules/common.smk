@@ -2,6 +2,9 @@
 sftrail.study.validation, before any job. Nothing here computes physics."""
 
 import itertools
+import os
+import re
+import shlex
 import sys
 from functools import lru_cache
 from pathlib import Path
@@ -10,7 +13,7 @@ from snakemake.utils import min_version, validate
 
 from sftrail import factors as F
 from sftrail.errors import ConfigError
-from sftrail.study import validation
+from sftrail.study import manifest, validation
 
 min_version("8.0")
 
@@ -55,6 +58,18 @@ RUN = "results/runs/{sea}/h{heading}_v{speed}_m{mooring_spacing}_d{depth}{varian
 RUN_LOG = "results/logs/runs/{sea}/h{heading}_v{speed}_m{mooring_spacing}_d{depth}{variant}/seed{seed}.log"
 RUN_BENCHMARK = "results/benchmarks/runs/{sea}/h{heading}_v{speed}_m{mooring_spacing}_d{depth}{variant}/seed{seed}.tsv"
 SEEDS = list(range(STUDY["seeds"]))
+MODEL_CONFIG = "results/config/model.yaml"  # the output of model_config, the model every job reads
+
+# Many runs per job (sftrail.study.batch): the runs of one case, study.runs_per_job seeds at a
+# time, in one process; each run's file where RUN puts it, the batch's manifest beside them.
+RUNS_PER_JOB = STUDY["runs_per_job"]
+RUN_BATCH = "results/runs/{sea}/h{heading}_v{speed}_m{mooring_spacing}_d{depth}{variant}/seeds{first}-{last}.tsv"
+RUN_BATCH_LOG = RUN_BATCH.replace("results/runs", "results/logs/runs").replace(".tsv", ".log")
+RUN_BATCH_BENCHMARK = RUN_BATCH.replace("results/runs", "results/benchmarks/runs")
+RUN_PARTS = re.compile(
+    r"results/runs/(?P<sea>[^/]+)/h(?P<heading>[^_/]+)_v(?P<speed>[^_/]+)_m(?P<mooring_spacing>[^_/]+)"
+    rf"_d(?P<depth>\d+(?:\.\d+)?)(?P<variant>{F.VARIANT_PATTERN})/seed(?P<seed>\d+)\.nc"
+)
 
 
 def cases(levels, overrides=None):
@@ -135,6 +150,20 @@ def spectral_files(spec):
     )
 
 
+def figure_runs(spec):
+    """The run files a figure of runs (a time history) draws."""
+    case = {f: listify(spec["case"][f]) for f in spec["case"]}
+    case[spec.get("hue") or spec["panels"]] = spec["levels"]
+    seeds = STUDY["history_seeds"][: spec.get("seeds", len(STUDY["history_seeds"]))]
+    return runs(case, seeds=seeds)
+
+
+def figure_run_files(name):
+    """The run files a figure reads itself (its inputs are their batches), or none."""
+    spec = STUDY["figures"][name]
+    return figure_runs(spec) if validation.FIGURE_KINDS[spec["kind"]].inputs == "runs" else []
+
+
 def figure_inputs(name):
     """Input files of one figure, from its entry in study.figures."""
     return figure_inputs_of(STUDY["figures"][name])
@@ -158,10 +187,7 @@ def figure_inputs_of(spec):
             ]
         }
     if inputs == "runs":
-        case = {f: listify(spec["case"][f]) for f in spec["case"]}
-        case[spec.get("hue") or spec["panels"]] = spec["levels"]
-        seeds = STUDY["history_seeds"][: spec.get("seeds", len(STUDY["history_seeds"]))]
-        return {"runs": runs(case, seeds=seeds)}
+        return {"runs": batched(figure_runs(spec))}
     if inputs == "waves":
         return {"waves": [f"results/waves/{sea}_seed{STUDY['waves']['seed']}.nc" for sea in STUDY["waves"]["sea"]]}
     if inputs == "velocity":
@@ -206,6 +232,72 @@ def sensitivity_design(name):
 def overrides(wildcards):
     """--set options of the run's extra factors, from its path (sftrail.factors.variant)."""
     return " ".join(f"--set {key}={level}" for key, level in F.parse_variant(wildcards.variant))
+
+
+def simulate_options(case, seed):
+    """The options of `sftrail simulate` (all but -o) that make the run of ``case`` (its path
+    labels: the five factors and the variant) and ``seed``: one place for the single run's
+    shell command and a batch's runs."""
+    options = ["--config", MODEL_CONFIG, "--sea", case["sea"], "--heading", case["heading"], "--speed", case["speed"]]
+    options += ["--mooring-spacing", case["mooring_spacing"], "--depth", case["depth"], "--seed", str(seed)]
+    for key, level in F.parse_variant(case["variant"]):
+        options += ["--set", f"{key}={level}"]
+    return options
+
+
+def run_parts(path):
+    """The case (path labels) and seed of a run file's path (RUN)."""
+    match = RUN_PARTS.fullmatch(path)
+    if match is None:
+        raise ValueError(f"{path}: not a run file's path ({RUN})")
+    parts = match.groupdict()
+    return parts, int(parts.pop("seed"))
+
+
+def single_run_options(wildcards):
+    return shlex.join(simulate_options(wildcards, wildcards.seed))
+
+
+def case_batch(case, seed):
+    """The batch a run belongs to: its case's seeds in blocks of study.runs_per_job from 0 up to
+    study.seeds (a seed past them: a batch of its own). Fixed by the study, not by which target
+    asks, so two targets never make the same run."""
+    if seed < STUDY["seeds"]:
+        first = seed // RUNS_PER_JOB * RUNS_PER_JOB
+        last = min(first + RUNS_PER_JOB, STUDY["seeds"]) - 1
+    else:
+        first = last = seed
+    return RUN_BATCH.format(**case, first=first, last=last)
+
+
+def batch_runs(wildcards):
+    """A case batch's runs: [file, options...] for each of its seeds (sftrail.study.batch)."""
+    case = {f: wildcards[f] for f in (*FACTORS, "variant")}
+    return [
+        [RUN.format(**case, seed=seed), *simulate_options(case, seed)]
+        for seed in range(int(wildcards.first), int(wildcards.last) + 1)
+    ]
+
+
+def batched(paths, batch=None):
+    """The inputs of a job that reads run files ``paths``: their batches' manifests (the jobs that
+    make them), and a run whose file has gone or changed since its batch finished
+    (sftrail.study.manifest.changed_runs): one gone (removed by `sftrail check --fix`) is made
+    alone by `simulate`; one changed (replaced, damaged) reruns the job, whose checks name it.
+    ``batch``: a path's manifest (default: its case batch)."""
+    batch = batch or (lambda path: case_batch(*run_parts(path)))
+    manifests = list(dict.fromkeys(batch(path) for path in paths))
+    changed = set()
+    for path in manifests:
+        if os.path.exists(path):
+            changed.update(changed_runs(path, os.stat(path).st_mtime_ns))
+    return manifests + [path for path in paths if path in changed]
+
+
+@lru_cache(maxsize=None)
+def changed_runs(path, mtime_ns):
+    """A finished batch's runs gone or changed since (read once per manifest and version)."""
+    return tuple(manifest.changed_runs(path))
 
 
 def _range(spec):
@@ -273,9 +365,39 @@ def sensitivity_chunks(name, sea):
 
 
 def sensitivity_inputs(name):
+    """The files a study's analysis reads: its run files (time domain) or chunks (frequency)."""
     study = sensitivity_study(name)
     files = sensitivity_runs if study.domain == "time" else sensitivity_chunks
     return [path for sea in study.seas for path in files(name, sea)]
+
+
+SENSITIVITY_BATCH = "results/sensitivity/{name}/runs/{sea}/points{first}-{last}.tsv"
+
+
+def sensitivity_batch(name, sea, point, points):
+    """The batch of a time-domain study's ``point`` of ``points``: the sample's points in blocks
+    of study.runs_per_job (each point a case of its own)."""
+    first = point // RUNS_PER_JOB * RUNS_PER_JOB
+    last = min(first + RUNS_PER_JOB, points) - 1
+    return SENSITIVITY_BATCH.format(name=name, sea=sea, first=first, last=last)
+
+
+def sensitivity_jobs(name):
+    """What a study's analysis waits for: the batches of its runs (time domain) or its chunks."""
+    study = sensitivity_study(name)
+    if study.domain != "time":
+        return sensitivity_inputs(name)
+    jobs = []
+    for sea in study.seas:
+        paths = sensitivity_runs(name, sea)
+        manifest = {path: sensitivity_batch(name, sea, k, len(paths)) for k, path in enumerate(paths)}
+        jobs += batched(paths, manifest.get)
+    return jobs
+
+
+def sensitivity_batch_runs(wildcards):
+    paths = sensitivity_runs(wildcards.name, wildcards.sea)[int(wildcards.first) : int(wildcards.last) + 1]
+    return [[path, *simulate_options(*run_parts(path))] for path in paths]
 
 
 def chunk_points(wildcards):

@@ -18,6 +18,7 @@ rule figure:
     params:
         kind=lambda w: figure_kind(w.figure),
         spec=lambda w: STUDY["figures"][w.figure],
+        runs=lambda w: figure_run_files(w.figure),
         study={key: STUDY[key] for key in ("history_point", "modes", "statistics")},
         indices=RESOLVED["indices"],
     conda:

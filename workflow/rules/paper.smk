@@ -12,10 +12,11 @@ STATEMENT_SETS = list(CHECKED.statement_sets)
 
 rule aggregate_reading:
     input:
-        lambda w: runs(STUDY["sets"][w.name], overrides=READINGS[w.reading]),
+        lambda w: batched(runs(STUDY["sets"][w.name], overrides=READINGS[w.reading])),
     output:
         "results/paper/readings/{reading}/aggregate/{name}.nc",
     params:
+        runs=lambda w: runs(STUDY["sets"][w.name], overrides=READINGS[w.reading]),
         statistics=STUDY["statistics"],
         factors=lambda w: extra_factors(STUDY["sets"][w.name]),
         overrides=lambda w: READINGS[w.reading],

@@ -32,7 +32,7 @@ rule sensitivity_frequency:
 rule sensitivity_analysis:
     input:
         model=rules.model_config.output[0],
-        points=lambda w: sensitivity_inputs(w.name),
+        points=lambda w: sensitivity_jobs(w.name),
     output:
         report(
             "results/sensitivity/{name}.nc",
@@ -42,6 +42,7 @@ rule sensitivity_analysis:
         ),
     params:
         spec=lambda w: STUDY["sensitivity"][w.name],
+        points=lambda w: sensitivity_inputs(w.name),
         statistics=STUDY["statistics"],
         described=lambda w: sensitivity_study(w.name).describe(),
         model=RESOLVED,

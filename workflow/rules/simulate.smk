@@ -1,5 +1,7 @@
-"""One job per Monte Carlo simulation, plus the resolved model every job reads and the one
-compilation of the solvers' compiled code that every job of sftrail loads."""
+"""The Monte Carlo simulations, study.runs_per_job runs of a case to a job in one process
+(sftrail.study.batch), a single run as a job of its own when a target asks for it alone; the
+resolved model every job reads and the one compilation of the solvers' compiled code that
+every job of sftrail loads."""
 
 from sftrail import warmup
 
@@ -34,14 +36,52 @@ rule model_config:
         "../scripts/model_config.py"
 
 
-rule simulate:
+rule simulate_batch:
     input:
         model=rules.model_config.output[0],
         compiled=ancient(COMPILED),
     output:
+        RUN_BATCH,
+    params:
+        runs=batch_runs,
+    conda:
+        SFTRAIL_ENV
+    log:
+        RUN_BATCH_LOG,
+    benchmark:
+        RUN_BATCH_BENCHMARK
+    wildcard_constraints:
+        first=r"\d+",
+        last=r"\d+",
+    script:
+        "../scripts/batch.py"
+
+
+use rule simulate_batch as sensitivity_batch with:
+    output:
+        SENSITIVITY_BATCH,
+    params:
+        runs=sensitivity_batch_runs,
+    log:
+        SENSITIVITY_BATCH.replace("results/sensitivity", "results/logs/sensitivity").replace(".tsv", ".log"),
+    benchmark:
+        SENSITIVITY_BATCH.replace("results/sensitivity", "results/benchmarks/sensitivity")
+    wildcard_constraints:
+        name="|".join(SENSITIVITY_NAMES) or "no-sensitivity-study",
+        first=r"\d+",
+        last=r"\d+",
+
+
+# A run alone: when a target asks for it, or its batch finished and its file has gone. Its model is
+# ancient: a run file already there is its batch's to remake, never this rule's.
+rule simulate:
+    input:
+        model=ancient(MODEL_CONFIG),
+        compiled=ancient(COMPILED),
+    output:
         RUN,
     params:
-        overrides=overrides,
+        options=single_run_options,
     conda:
         SFTRAIL_ENV
     log:
@@ -49,10 +89,7 @@ rule simulate:
     benchmark:
         RUN_BENCHMARK
     shell:
-        "sftrail simulate -o {output:q} --config {input.model:q} --sea {wildcards.sea}"
-        " --heading {wildcards.heading} --speed {wildcards.speed}"
-        " --mooring-spacing {wildcards.mooring_spacing} --depth {wildcards.depth}"
-        " --seed {wildcards.seed} {params.overrides} > {log:q} 2>&1"
+        "sftrail simulate -o {output:q} {params.options} > {log:q} 2>&1"
 
 
 rule waves:

@@ -191,7 +191,7 @@ def _load(path):
 if __name__ == "__main__":
     with logged(snakemake) as log:
         extra = list(snakemake.params.factors)
-        paths = checked(snakemake.input, log, snakemake.params.model, snakemake.params.allow_foreign)
+        paths = checked(snakemake.params.runs, log, snakemake.params.model, snakemake.params.allow_foreign)
         combined = combine((_load(p) for p in paths), list(factors.PAPER) + extra + ["seed"],
                            snakemake.params.statistics, snakemake.params.title, extra,
                            snakemake.params.overrides)

@@ -51,7 +51,7 @@ if __name__ == "__main__":
     with logged(snakemake) as log:
         study = sensitivity.Study.from_spec(snakemake.wildcards.name, snakemake.params.spec)
         read = time_outputs if study.domain == "time" else frequency_outputs
-        points = checked(snakemake.input.points, log, snakemake.params.model if study.domain == "time" else None)
+        points = checked(snakemake.params.points, log, snakemake.params.model if study.domain == "time" else None)
         outputs, units, versions, hashes = read(study, list(points))
         stats = snakemake.params.statistics
         ds = sensitivity.dataset(study, outputs, units, confidence=stats["confidence"], resamples=stats["resamples"])

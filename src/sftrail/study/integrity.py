@@ -214,7 +214,10 @@ def main(results, config_path=None, fix=False, out=None, untracked=None) -> int:
         except OSError as exc:
             print(f"sftrail: error: --untracked {untracked}: cannot be read ({exc.strerror})", file=sys.stderr)
             return UNREADABLE
-        known = {p.path.resolve() for p in problems}
+        from .manifest import listed_runs
+
+        # a batch's runs are its side products, named in its manifest, not outputs Snakemake tracks
+        known = {p.path.resolve() for p in problems} | listed_runs(root)
         orphans = [Problem(p, "orphaned", "no rule of the DAG makes it (snakemake --list-untracked)")
                    for p in orphaned(root, listing) if p not in known]
     else:

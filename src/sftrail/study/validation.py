@@ -89,6 +89,9 @@ class Checked:
     statement_sets: tuple[str, ...] = field(default=())
 
 
+RUNS_PER_JOB = 12   # study.runs_per_job's default: a case's twelve seeds, one job (docs/performance.md)
+
+
 def check(config: Mapping[str, Any], basedir: str | Path | None = None) -> Checked:
     """Every check of a workflow configuration (model sections and ``study``), in one pass.
 
@@ -100,6 +103,10 @@ def check(config: Mapping[str, Any], basedir: str | Path | None = None) -> Check
     model = resolve_model(config)
     study = copy.deepcopy(dict(config[STUDY_SECTION]))
     study.setdefault("allow_foreign_runs", False)
+    study.setdefault("runs_per_job", RUNS_PER_JOB)
+    if not isinstance(study["runs_per_job"], int) or isinstance(study["runs_per_job"], bool) \
+            or study["runs_per_job"] < 1:
+        raise ConfigError("study.runs_per_job", study["runs_per_job"], "must be a whole number of runs >= 1")
     for where, levels in study_sets(study):
         check_set(model, where, levels)
     for name, spec in study["figures"].items():

@@ -62,5 +62,5 @@ def draw(runs, spec, path, point):
 
 if __name__ == "__main__":
     with tables.logged(snakemake):
-        draw(tables.load_all(snakemake.input.runs), snakemake.params.spec, snakemake.output[0],
+        draw(tables.load_all(snakemake.params.runs), snakemake.params.spec, snakemake.output[0],
              snakemake.params.study["history_point"])
