@@ -63,6 +63,11 @@ SNAKEMAKE = ("import atexit, json, resource, sys\n"
 RUN_RULES = ("runs",)   # results/benchmarks/runs/...: the jobs that make the study's run files
 
 
+def number(text: str) -> float:
+    """A field of Snakemake's benchmark record; "NA" (a job done before its first sample) as 0."""
+    return 0.0 if text == "NA" else float(text)
+
+
 def run_files(tree: Path) -> list[Path]:
     return sorted(p for p in (tree / "results" / "runs").rglob("*.nc") if not p.name.startswith("."))
 
@@ -96,7 +101,7 @@ def study(tree: Path, cores: int, extra: list[str]) -> dict:
         rule = parts[0].removesuffix(".tsv")
         with tsv.open() as handle:
             for row in csv.DictReader(handle, delimiter="\t"):
-                per_rule[rule].append((float(row["s"]), float(row["cpu_time"]), float(row["max_rss"])))
+                per_rule[rule].append((number(row["s"]), number(row["cpu_time"]), number(row["max_rss"])))
     jobs_cpu = sum(r[1] for rows in per_rule.values() for r in rows)
     runs = run_files(tree)
     run_jobs = [r for rule in RUN_RULES for r in per_rule.get(rule, [])]

@@ -1,4 +1,4 @@
-"""Many runs per process (sftrail.study.batch): a batch's files are the files each run makes in a
+"""Many runs per process (sftrail.batch): a batch's files are the files each run makes in a
 process of its own, bit for bit; a batch keeps what it already made under the same
 configuration and runs the rest; a bad run stops it before any work; through the real
 Snakemake, a batch killed part-way resumes with only the runs it had not finished, and a new

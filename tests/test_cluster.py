@@ -40,7 +40,7 @@ def cluster_study(slurm, tmp_path_factory):
 
 
 def test_the_jobs_ran_on_slurm_grouped(cluster_study):
-    _, proc = cluster_study
+    work, proc = cluster_study
     text = proc.stdout + proc.stderr
     submitted = len(re.findall(r"has been submitted with SLURM jobid \d+", text))
     finished = len(re.findall(r"^Finished jobid: \d+", text, re.M))
@@ -49,6 +49,10 @@ def test_the_jobs_ran_on_slurm_grouped(cluster_study):
     # the compilation; the batches 4 to a cluster job)
     assert finished >= 49
     assert 5 <= submitted < finished / 2, (submitted, finished)
+    # the runs in batches, a case's 2 seeds a job (their manifests and benchmark records), none alone
+    records = work / "results/benchmarks/runs"
+    assert len(list((work / "results/runs").rglob("seeds0-1.tsv"))) == 39
+    assert len(list(records.rglob("seeds0-1.tsv"))) == 39 and not list(records.rglob("seed[0-9]*.tsv"))
 
 
 def test_the_figures_are_built_on_the_cluster(cluster_study):

@@ -13,6 +13,7 @@ import pytest
 import xarray as xr
 
 from conftest import copy_workflow, planned, run_cli, snakemake
+from sftrail.study import manifest
 
 TINY = {"sea": ["operational"], "heading": [90], "speed": [200], "mooring_spacing": [50], "depth": [60]}
 EXTRA = {"study": {"sets": {"tiny": TINY}}}
@@ -89,8 +90,12 @@ def test_a_bad_run_file_is_named_and_check_fix_rebuilds_exactly_it(study, fault,
     assert f"{run}: {kind}: " in found.stdout and f"1 {kind}" in found.stdout
     fixed = run_cli("check", str(study / "results"), "--fix")
     assert fixed.returncode == 1 and not run.exists()
-    assert planned(snakemake(study, "-n", TARGET, extra=EXTRA)) == {"simulate": 1, "aggregate": 1}
+    # the batch that made it is no longer finished: it runs again, makes that run and keeps the other
+    assert planned(snakemake(study, "-n", TARGET, extra=EXTRA)) == {"simulate_batch": 1, "aggregate": 1}
     snakemake(study, TARGET, extra=EXTRA)
+    (batch,) = (study / RUN).parent.glob("seeds*.tsv")
+    assert {(os.path.basename(r["run"]), r["status"]) for r in manifest.read(batch)} == \
+        {("seed0.nc", manifest.KEPT), ("seed1.nc", manifest.RAN)}
     assert run_cli("check", str(study / "results")).returncode == 0
 
 

@@ -386,8 +386,8 @@ def test_the_paper_target_builds_the_statements_and_the_readings_matrix(study):
 
 def test_adding_a_seed_runs_only_the_new_jobs(study):
     jobs = planned(snakemake(study, "-n", extra={"study": {"seeds": 3}}))
-    # one new batch per case of the study sets (39 cases), each of the new seed alone
-    # (tests/test_batch.py: a batch keeps the runs it made); nothing else of the runs' is rerun
+    # the quick study's batches grow from seeds0-1 to seeds0-2, one a case (39); each runs its new
+    # seed and keeps the two it has (tests/test_batch.py)
     assert jobs["simulate_batch"] == 39 and "simulate" not in jobs
     assert "modes" not in jobs and "waves" not in jobs
 

@@ -33,12 +33,12 @@ default-resources:
   # slurm_partition: short       # your partition (the cluster's default partition otherwise)
 
 set-resources:
-  simulate_batch:                # a case's study.runs_per_job runs (12) in one process
-    mem_mb: 700                  # one run's peak: the runs follow one another (docs/performance.md)
-    runtime: 5
+  simulate_batch:                # a case's study.runs_per_job runs (12) in one process, one after another
+    mem_mb: 700                  # about three times a batch's measured peak (docs/performance.md)
+    runtime: 12                  # 1 min a run, as a single run had
   sensitivity_batch:             # the same, 12 sample points
     mem_mb: 700
-    runtime: 5
+    runtime: 12
   simulate:                      # a single run, when a target asks for one alone
     mem_mb: 700
     runtime: 1
@@ -53,7 +53,7 @@ set-resources:
 # 12 seeds in one process (study.runs_per_job), and the jobs run in groups, 4 batches (48
 # runs) per cluster job (Snakemake groups, one connected component each). With `cores: 1`
 # the jobs of a group run one after another on one core, so a group asks for the largest
-# memory of its jobs and the sum of their runtimes (4 x 5 min), and lasts about 48 x 1 s.
+# memory of its jobs and the sum of their runtimes (4 x 12 min), and lasts a few minutes.
 # (Without it Snakemake would add up the cores and memory of all of them.)
 groups:
   simulate_batch: simulations

@@ -40,13 +40,18 @@ class Run:
 
 
 def resolve(run: Run):
-    """The run's model, as ``sftrail simulate`` resolves it (ConfigError for a value it refuses)."""
-    return cli.resolve(cli.parser().parse_args(run.argv()))
+    """The run's model, as ``sftrail simulate`` resolves and checks it before any work (ConfigError
+    for a value, an output path or a cost it refuses)."""
+    args = cli.parser().parse_args(run.argv())
+    model = cli.resolve(args)
+    cli.check_simulate(args, model)
+    return model
 
 
 def is_current(path: str | Path, model) -> bool:
-    """True when ``path`` is a whole run file of this sftrail made under ``model``'s configuration:
-    the file the run would write, up to its creation time and the commit it was made at."""
+    """True when ``path`` is a whole run file of this sftrail version, of the model's seed, made
+    under ``model``'s resolved configuration: the file the run would write, up to its creation
+    time and the commit it was made at (as a study has always kept a run until its model changed)."""
     import netCDF4
 
     if not Path(path).is_file() or integrity.check(path) is not None:   # whole, a run, this version
@@ -56,12 +61,30 @@ def is_current(path: str | Path, model) -> bool:
     return attrs["config_sha256"] == config_hash(model.config) and int(attrs["seed"]) == model.run.seed
 
 
-def remove_temporaries(path: str | Path) -> None:
+def remove_temporaries(path: str | Path, before: float) -> None:
     """The temporaries of ``path`` a killed earlier attempt left beside it (io.atomic_file's
-    ``.<name>.*.part``): the batch is the one writer of its runs."""
+    ``.<name>.*.part``, last written before ``before``, a time.time()): not one another
+    process is writing now."""
     path = Path(path)
     for tmp in path.parent.glob(f".{path.name}.*.part"):
-        tmp.unlink(missing_ok=True)
+        try:
+            if tmp.stat().st_mtime < before:
+                tmp.unlink()
+        except FileNotFoundError:
+            pass
+
+
+def release_memory() -> None:
+    """Hand what the last run freed back to the system before the next one (a cyclic
+    collection, then glibc's malloc_trim where there is one): a batch's peak stays one run's."""
+    import ctypes
+    import gc
+
+    gc.collect()
+    try:
+        ctypes.CDLL("libc.so.6").malloc_trim(0)
+    except (OSError, AttributeError):
+        pass
 
 
 def max_rss_mb() -> float:
@@ -72,9 +95,10 @@ def max_rss_mb() -> float:
 def run_batch(runs: Sequence[Run], manifest: str | Path, log: Callable[[str], None] = print) -> int:
     """Run ``runs`` one after another in this process and write ``manifest`` (TSV, one line per
     run: kept or ran, wall and CPU seconds, the process's peak memory after it, MB). Every run's
-    configuration is resolved first: a value a run refuses stops the batch before any work. The
-    exit code of the first run that fails is returned, the runs before it kept and the manifest
-    not written (so the workflow runs the batch again, and it runs only what is missing)."""
+    configuration is resolved and checked first (sftrail.cli.check_simulate): a value, path or
+    cost a run refuses stops the batch before any work. The exit code of the first run that
+    fails is returned, the runs before it kept, the later ones not tried, and the manifest not
+    written (so the workflow runs the batch again, and it runs only what is missing)."""
     models = []
     for run in runs:
         try:
@@ -83,6 +107,7 @@ def run_batch(runs: Sequence[Run], manifest: str | Path, log: Callable[[str], No
             log(f"sftrail: error: {run.output}: {exc}")
             return cli.EXIT_USAGE
     rows: list[dict] = []
+    began = time.time()
     for k, (run, model) in enumerate(zip(runs, models), start=1):
         started, cpu = time.perf_counter(), time.process_time()
         if is_current(run.output, model):
@@ -90,9 +115,10 @@ def run_batch(runs: Sequence[Run], manifest: str | Path, log: Callable[[str], No
             log(f"[{k}/{len(runs)}] {run.output}: kept (whole, same configuration)")
         else:
             status = RAN
-            remove_temporaries(run.output)
+            remove_temporaries(run.output, began)
             log(f"[{k}/{len(runs)}] {run.command()}")
             code = cli.main(run.argv())
+            release_memory()
             if code != 0:
                 log(f"sftrail: error: {run.output}: the run failed (exit code {code}); the batch's "
                     f"{len(rows)} runs before it are kept")

@@ -254,6 +254,14 @@ def _check_cost(args, model, records=None, rate=None) -> None:
         cost.check(model, args.command, records=records, rate=rate)
 
 
+def check_simulate(args, model) -> None:
+    """What `sftrail simulate` checks before any work, beyond the configuration: the output path,
+    the record rate (a note), the memory and step limits (ConfigError)."""
+    _check_output_path(args.output)
+    _check_record_rate(model)
+    _check_cost(args, model)
+
+
 def _check_record_rate(model) -> None:
     """An output rate the solver cannot give, above its rate or not a whole fraction of it (records
     are every n-th step), is stated in one line on stderr and in the file's record_rate_hz."""
@@ -333,10 +341,11 @@ def main(argv=None) -> int:
             if rate > model.output.rate:
                 raise ConfigError("--rate", args.rate, f"must be <= output.rate = {model.output.rate:g} Hz "
                                                        "(the train's record is sampled there)")
-        _check_output_path(args.output)
         if args.command == "simulate":
-            _check_record_rate(model)
-        _check_cost(args, model, **({"records": records, "rate": rate} if args.command == "maxima" else {}))
+            check_simulate(args, model)
+        else:
+            _check_output_path(args.output)
+            _check_cost(args, model, **({"records": records, "rate": rate} if args.command == "maxima" else {}))
         if args.command == "design":
             spacings = _levels(args.spacings, "--spacings", "m")
             periods = _levels(args.periods, "--periods", "s")

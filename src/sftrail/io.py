@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import contextlib
 import errno
+import functools
 import json
 import os
 import subprocess
@@ -32,8 +33,10 @@ from .params import Model
 TIME_SERIES_DTYPE = "float32"  # 7 significant digits: ample for mm-scale responses and plots
 
 
+@functools.lru_cache(maxsize=1)
 def git_commit() -> str:
-    """Commit of the source tree the package runs from, or 'unknown'."""
+    """Commit of the source tree the package runs from, or 'unknown' (asked once a process: a
+    batch of runs is made by one commit)."""
     here = Path(__file__).resolve().parent
     try:
         out = subprocess.run(["git", "rev-parse", "HEAD"], cwd=here, capture_output=True, text=True, timeout=5)

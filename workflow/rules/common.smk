@@ -60,7 +60,7 @@ RUN_BENCHMARK = "results/benchmarks/runs/{sea}/h{heading}_v{speed}_m{mooring_spa
 SEEDS = list(range(STUDY["seeds"]))
 MODEL_CONFIG = "results/config/model.yaml"  # the output of model_config, the model every job reads
 
-# Many runs per job (sftrail.study.batch): the runs of one case, study.runs_per_job seeds at a
+# Many runs per job (sftrail.batch): the runs of one case, study.runs_per_job seeds at a
 # time, in one process; each run's file where RUN puts it, the batch's manifest beside them.
 RUNS_PER_JOB = STUDY["runs_per_job"]
 RUN_BATCH = "results/runs/{sea}/h{heading}_v{speed}_m{mooring_spacing}_d{depth}{variant}/seeds{first}-{last}.tsv"
@@ -271,7 +271,7 @@ def case_batch(case, seed):
 
 
 def batch_runs(wildcards):
-    """A case batch's runs: [file, options...] for each of its seeds (sftrail.study.batch)."""
+    """A case batch's runs: [file, options...] for each of its seeds (sftrail.batch)."""
     case = {f: wildcards[f] for f in (*FACTORS, "variant")}
     return [
         [RUN.format(**case, seed=seed), *simulate_options(case, seed)]
@@ -281,23 +281,21 @@ def batch_runs(wildcards):
 
 def batched(paths, batch=None):
     """The inputs of a job that reads run files ``paths``: their batches' manifests (the jobs that
-    make them), and a run whose file has gone or changed since its batch finished
-    (sftrail.study.manifest.changed_runs): one gone (removed by `sftrail check --fix`) is made
-    alone by `simulate`; one changed (replaced, damaged) reruns the job, whose checks name it.
-    ``batch``: a path's manifest (default: its case batch)."""
+    make them), and the runs whose file changed since their batch finished (replaced, damaged:
+    the job reruns and its checks name them). A batch a run of which has gone since (removed by
+    `sftrail check --fix`) is no longer finished: its manifest is removed here, so the batch runs
+    again, keeps the others and makes that one. ``batch``: a path's manifest (default: its
+    case batch)."""
     batch = batch or (lambda path: case_batch(*run_parts(path)))
     manifests = list(dict.fromkeys(batch(path) for path in paths))
     changed = set()
     for path in manifests:
         if os.path.exists(path):
-            changed.update(changed_runs(path, os.stat(path).st_mtime_ns))
+            gone, modified = manifest.changed_runs(path)
+            if gone:
+                os.remove(path)
+            changed.update(modified)
     return manifests + [path for path in paths if path in changed]
-
-
-@lru_cache(maxsize=None)
-def changed_runs(path, mtime_ns):
-    """A finished batch's runs gone or changed since (read once per manifest and version)."""
-    return tuple(manifest.changed_runs(path))
 
 
 def _range(spec):
@@ -390,14 +388,21 @@ def sensitivity_jobs(name):
     jobs = []
     for sea in study.seas:
         paths = sensitivity_runs(name, sea)
-        manifest = {path: sensitivity_batch(name, sea, k, len(paths)) for k, path in enumerate(paths)}
-        jobs += batched(paths, manifest.get)
+        first_point = {}
+        for k, path in enumerate(paths):
+            first_point.setdefault(path, k)
+        owner = {path: sensitivity_batch(name, sea, k, len(paths)) for path, k in first_point.items()}
+        jobs += batched(paths, owner.get)
     return jobs
 
 
 def sensitivity_batch_runs(wildcards):
-    paths = sensitivity_runs(wildcards.name, wildcards.sea)[int(wildcards.first) : int(wildcards.last) + 1]
-    return [[path, *simulate_options(*run_parts(path))] for path in paths]
+    """A sensitivity batch's runs; a run two points share belongs to the batch of its first point."""
+    paths = sensitivity_runs(wildcards.name, wildcards.sea)
+    first, last = int(wildcards.first), int(wildcards.last)
+    earlier = set(paths[:first])
+    mine = [path for path in dict.fromkeys(paths[first : last + 1]) if path not in earlier]
+    return [[path, *simulate_options(*run_parts(path))] for path in mine]
 
 
 def chunk_points(wildcards):

@@ -1,5 +1,5 @@
 """The Monte Carlo simulations, study.runs_per_job runs of a case to a job in one process
-(sftrail.study.batch), a single run as a job of its own when a target asks for it alone; the
+(sftrail.batch), a single run as a job of its own when a target asks for it alone; the
 resolved model every job reads and the one compilation of the solvers' compiled code that
 every job of sftrail loads."""
 
@@ -72,8 +72,9 @@ use rule simulate_batch as sensitivity_batch with:
         last=r"\d+",
 
 
-# A run alone: when a target asks for it, or its batch finished and its file has gone. Its model is
-# ancient: a run file already there is its batch's to remake, never this rule's.
+# A run alone, when a target names its file and it is missing. Its model is ancient: a run file
+# already there (a reader's input when it changed since its batch) is its batch's to remake,
+# never this rule's, so no two jobs write one file.
 rule simulate:
     input:
         model=ancient(MODEL_CONFIG),

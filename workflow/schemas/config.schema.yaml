@@ -74,7 +74,7 @@ properties:
         minimum: 1
         description: >
           Runs of one case (its seeds) made in one job, one process, one after another
-          (sftrail.study.batch): the interpreter, the imports and the compiled code load once per
+          (sftrail.batch): the interpreter, the imports and the compiled code load once per
           job. Each run keeps its own file; a run already made under the same configuration is
           kept. Default 12 (sftrail.study.validation.RUNS_PER_JOB); 1: every run a process of its own.
       allow_foreign_runs:

@@ -1,4 +1,4 @@
-"""A batch of runs in one process (sftrail.study.batch): each run's file as `sftrail simulate`
+"""A batch of runs in one process (sftrail.batch): each run's file as `sftrail simulate`
 writes it, the runs already made under the same configuration kept, and the batch's manifest."""
 
 import sys

@@ -27,23 +27,24 @@ def file_stamp(path: str | Path) -> dict:
     return {"size_bytes": str(stat.st_size), "mtime_ns": str(stat.st_mtime_ns)}
 
 
-def changed_runs(path: str | Path) -> list[str]:
-    """The runs of the manifest ``path`` whose file has gone or is not the one the batch left
-    (another size or modification time: replaced, damaged, made again by hand); [] when the
-    manifest cannot be read (the batch reruns anyway when it is not whole)."""
+def changed_runs(path: str | Path) -> tuple[list[str], list[str]]:
+    """The runs of the manifest ``path`` whose file has gone, and those whose file is not the one
+    the batch left (another size or modification time: replaced, damaged, made again by hand);
+    ([], []) when the manifest cannot be read (the batch reruns anyway when it is not whole)."""
     try:
         rows = read(path)
     except (OSError, csv.Error, UnicodeDecodeError):
-        return []
-    out = []
+        return [], []
+    gone, changed = [], []
     for row in rows:
         try:
-            same = file_stamp(row["run"]) == {k: row.get(k) for k in ("size_bytes", "mtime_ns")}
-        except OSError:
-            same = False
-        if not same:
-            out.append(row["run"])
-    return out
+            stamp = file_stamp(row["run"])
+        except FileNotFoundError:
+            gone.append(row["run"])
+            continue
+        if stamp != {k: row.get(k) for k in ("size_bytes", "mtime_ns")}:
+            changed.append(row["run"])
+    return gone, changed
 
 
 def listed_runs(root: str | Path) -> set[Path]:
