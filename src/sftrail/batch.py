@@ -41,10 +41,11 @@ class Run:
 
 def resolve(run: Run):
     """The run's model, as ``sftrail simulate`` resolves and checks it before any work (ConfigError
-    for a value, an output path or a cost it refuses)."""
+    for a value, an output path or a cost it refuses). The record-rate note is left to the run
+    itself, so the batch's log has it once."""
     args = cli.parser().parse_args(run.argv())
     model = cli.resolve(args)
-    cli.check_simulate(args, model)
+    cli.check_simulate(args, model, note=False)
     return model
 
 

@@ -254,11 +254,12 @@ def _check_cost(args, model, records=None, rate=None) -> None:
         cost.check(model, args.command, records=records, rate=rate)
 
 
-def check_simulate(args, model) -> None:
+def check_simulate(args, model, note: bool = True) -> None:
     """What `sftrail simulate` checks before any work, beyond the configuration: the output path,
-    the record rate (a note), the memory and step limits (ConfigError)."""
+    the record rate (a note, unless ``note`` is false), the memory and step limits (ConfigError)."""
     _check_output_path(args.output)
-    _check_record_rate(model)
+    if note:
+        _check_record_rate(model)
     _check_cost(args, model)
 
 
