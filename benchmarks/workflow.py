@@ -5,6 +5,8 @@ a baseline commit, one after the other in one invocation.
     python benchmarks/workflow.py --baseline 5808970 --configfile config/quick.yaml
     python benchmarks/workflow.py --baseline 5808970 --configfile benchmarks/car3d.yaml \
         --target results/aggregate/car3d.nc                     # 3-D runs (the derailment model)
+    python benchmarks/workflow.py --baseline 5808970 --baseline-configfile benchmarks/paper-default.yaml \
+        --configfile config/seeds-48.yaml --target paper         # 48 seeds against main's 12
     python benchmarks/workflow.py                                # this commit alone
 
 Each clone's own sources are first on the path of Snakemake and of every job it starts
@@ -128,12 +130,18 @@ def main() -> int:
     p.add_argument("--commit", default="HEAD", help="commit to measure (default HEAD)")
     p.add_argument("--cores", type=int, default=2)
     p.add_argument("--configfile", nargs="*", default=[], help="study configs over the default (e.g. config/quick.yaml)")
+    p.add_argument("--baseline-configfile", nargs="*", default=None,
+                   help="the baseline's study configs, when they differ (default: --configfile's)")
     p.add_argument("--target", nargs="*", default=[], help="Snakemake targets (default: the default target)")
     p.add_argument("--json", help="write the results here as JSON too")
     a = p.parse_args()
     # config files of this checkout, absolute: the same study in both clones (a baseline may lack them)
-    configs = [str(Path(c).resolve()) for c in a.configfile]
-    extra = [*a.target, *(["--configfile", *configs] if configs else [])]
+    def arguments(files):
+        configs = [str(Path(c).resolve()) for c in files]
+        return [*a.target, *(["--configfile", *configs] if configs else [])]
+
+    extra = {"this": arguments(a.configfile),
+             "baseline": arguments(a.configfile if a.baseline_configfile is None else a.baseline_configfile)}
     base = Path(tempfile.mkdtemp(prefix="sftrail-workflow-"))
     out = {}
     for label, commit in (("baseline", a.baseline), ("this", a.commit)):
@@ -142,7 +150,7 @@ def main() -> int:
         tree = clone(commit, base / label)
         out[label] = {"commit": subprocess.run(["git", "-C", str(tree), "rev-parse", "--short", "HEAD"],
                                                capture_output=True, text=True).stdout.strip(),
-                      **study(tree, a.cores, extra)}
+                      "configfile": extra[label][len(a.target) + 1:], **study(tree, a.cores, extra[label])}
         print(json.dumps({label: out[label]}), flush=True)
     if "baseline" in out and "this" in out:
         this, baseline = out["this"], out["baseline"]

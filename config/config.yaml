@@ -46,6 +46,8 @@ study:
     readings: [default, band-305m, jonswap-printed-rad, jonswap-printed-hz, suspension-per-wheelset, depth-to-crown,
                rayleigh-f1-10f1, band-in-time]   # of study.readings, evaluated in this order (add the band-in-time-* pairs
                                                   # to evaluate them: 468 runs each; docs/paper-comparison.md)
+    seed_counts: [6, 12, 24, 36, 48]   # the default reading's statements also on the first n seeds of each case, those
+                                      # n the study has (results/paper/statements_seeds.png; config/seeds-48.yaml)
   readings:     # readings of what the paper leaves open: model overrides; the sets the statements read
                 # are rerun under each, and every statement evaluated (docs/paper-comparison.md)
     default: {}                                             # the model as configured (docs/model.md)

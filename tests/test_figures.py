@@ -220,3 +220,35 @@ def test_the_style_is_seaborns_theme_without_importing_seaborn():
         sns.set_color_codes("reset")
     code = "import sys, style; assert 'seaborn' not in sys.modules, 'style imports seaborn'"
     subprocess.run([sys.executable, "-c", code], cwd=ROOT / "workflow/scripts/figures", check=True)
+
+
+def test_the_statements_against_seeds_figure_draws_what_moves(tmp_path, drawn):
+    """Three statements on one case of 24 seeds, at 6, 12 and 24 seeds: a mean far above
+    its threshold (reproduced at every n), one at it (inconclusive at every n) and one a little
+    above it that the seeds decide. Panel (b) shows the last two and not the first; the table
+    says so in its verdicts."""
+    import pandas as pd
+
+    from sftrail.analysis import statements as S
+
+    block = 0.1 * np.array([-1.5, 1.0, -0.5, 1.5, 0.5, -1.0])   # mean 0: the first 6, 12, 24 seeds alike
+    values = 1.0 + np.tile(block, 4)
+    ds = xr.Dataset({"v": (("seed",), values)}, coords={"seed": np.arange(24)})
+    mean = {"mean": {"set": "a", "variable": "v"}}
+    third = 1.0 - 2.5 * block.std() / np.sqrt(24)   # 2.5 standard errors below at 24 seeds, 1.25 at 6
+    listed = [S.Statement(i, "1", "fig00", "words", "paper", "what", mean, claim)
+              for i, claim in (("far", {"above": 0.5}), ("at", {"above": 1.0}), ("decided", {"above": third}))]
+    counted = S.by_seed_count(S.Statements(listed, {}), {"a": ds}, lambda: None,
+                              {"seed": 0, "resamples": 2000, "confidence": 0.95}, [6, 12, 24])
+    table = pd.DataFrame(S.seed_rows(counted), columns=S.SEED_COLUMNS)
+    verdicts = table.pivot(index="id", columns="seeds", values="verdict")
+    assert (verdicts.loc["far"] == S.REPRODUCED).all() and (verdicts.loc["at"] == S.INCONCLUSIVE).all()
+    assert verdicts.loc["decided", 24] == S.REPRODUCED and S.INCONCLUSIVE in set(verdicts.loc["decided"])
+    figure = importlib.import_module("statements_seeds")
+    assert figure.unsettled(table) == ["at", "decided"]
+    width = figure.relative_width(table)
+    assert list(width.columns) == ["at", "decided", "far"] and (np.diff(width.values, axis=0) < 0).all()
+    figure.draw(table, tmp_path / "statements_seeds.png")
+    texts = drawn[-1]
+    assert {"at", "decided", "far"} <= texts and "6\n0/3/0" not in texts
+    assert (tmp_path / "statements_seeds.png").stat().st_size > 20_000

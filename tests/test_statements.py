@@ -96,6 +96,32 @@ def test_the_interval_covers_a_known_ratio_about_as_often_as_it_says():
     assert 0.85 <= hits / studies <= 0.99
 
 
+def test_the_interval_narrows_with_the_seeds_as_the_mean_s_standard_error():
+    """The mean of 48 normal seeds evaluated on its first n: the percentile bootstrap's 95 %
+    interval is 2 x 1.96 s_n / sqrt(n) wide (s_n the first n seeds' standard deviation, ddof 0:
+    the bootstrap's own population), and the n lowest seeds are the ones used."""
+    rng = np.random.default_rng(6)
+    data = rng.normal(1.0, 0.2, size=(1, 1, 48))
+    ds = aggregate(data, spacings=(100.0,), speeds=(200.0,))
+    ds = ds.isel(seed=rng.permutation(48))                   # seed order in the file is not the seeds'
+    parsed = S.Statements([statement({"mean": sel()}, {"above": 0.0})], WORDS)
+    counted = S.by_seed_count(parsed, {"a": ds}, lambda: None, {"seed": 0, "resamples": 8000, "confidence": 0.95},
+                              [6, 12, 24, 48])
+    for n, (r,) in counted:
+        first = data[0, 0, :n]
+        assert r.value == pytest.approx(first.mean(), rel=1e-12)
+        assert r.upper - r.lower == pytest.approx(2 * 1.96 * first.std() / np.sqrt(n), rel=0.1 if n > 6 else 0.2)
+    with pytest.raises(ValueError, match="49 seeds asked of an aggregate with 48"):
+        S.first_seeds({"a": ds}, 49)
+
+
+def test_seed_counts_are_those_the_study_has_and_its_own():
+    assert S.seed_counts([6, 12, 24, 36, 48], 12) == [6, 12]
+    assert S.seed_counts([6, 12, 24, 36, 48], 48) == [6, 12, 24, 36, 48]
+    assert S.seed_counts([6, 12, 24], 2) == [2]
+    assert S.seed_counts([], 30) == [30]
+
+
 def test_each_combines_the_levels_and_fractions_count_runs():
     data = np.zeros((2, 2, 10))
     data[:, 0] = 1.0

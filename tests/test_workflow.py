@@ -370,7 +370,11 @@ def test_the_paper_target_builds_the_statements_and_the_readings_matrix(study):
             np.testing.assert_array_equal(in_time[name].values, values.values, err_msg=name)
     page = (paper / "statements.md").read_text()
     assert "reproduced" in page and listed[0].id in page
-    for name in ("statements.png", "readings.png"):
+    # against the seeds: the quick study's own 2 seeds only, which is the statements table itself
+    by_seeds = pd.read_csv(paper / "statements_seeds.csv")
+    assert list(by_seeds["seeds"].unique()) == [2] and list(by_seeds["id"]) == list(table["id"])
+    pd.testing.assert_frame_equal(by_seeds.drop(columns="seeds"), table)
+    for name in ("statements.png", "readings.png", "statements_seeds.png"):
         assert (paper / name).stat().st_size > 20_000
     assert planned(snakemake(study, "-n")) == {}                      # the default target: nothing new
     out = study / "results/report_paper.html"
@@ -403,7 +407,8 @@ def test_paper_study_lists_its_runs_and_figures(tmp_path):
                           capture_output=True, text=True)
     jobs = planned(proc)
     assert jobs["simulate_batch"] == 468 // 12 and "simulate" not in jobs   # 39 cases of 12 seeds, a case a job
-    assert not {"statements", "aggregate_reading", "paper_page", "readings_matrix", "paper_figure"} & set(jobs)
+    assert not {"statements", "aggregate_reading", "paper_page", "readings_matrix", "paper_figure",
+                 "statements_seeds"} & set(jobs)
     assert jobs["figure"] == 28
     assert jobs["design"] == 6 and jobs["spectral"] == 10 and jobs["maxima"] == 14
 

@@ -12,6 +12,7 @@ from pathlib import Path
 from snakemake.utils import min_version, validate
 
 from sftrail import factors as F
+from sftrail.analysis.statements import seed_counts
 from sftrail.errors import ConfigError
 from sftrail.study import manifest, validation
 

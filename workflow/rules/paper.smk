@@ -8,6 +8,7 @@ READINGS = STUDY["readings"]
 EVALUATED = PAPER["readings"]
 STATEMENTS_FILE = str(Path(workflow.basedir) / PAPER["statements"])
 STATEMENT_SETS = list(CHECKED.statement_sets)
+SEED_COUNTS = seed_counts(PAPER.get("seed_counts", []), STUDY["seeds"])
 
 
 rule aggregate_reading:
@@ -58,6 +59,31 @@ rule statements:
         "../scripts/statements.py"
 
 
+rule statements_seeds:
+    input:
+        statements=STATEMENTS_FILE,
+        model=rules.model_config.output[0],
+        aggregates=[reading_aggregate("default", name) for name in STATEMENT_SETS],
+    output:
+        report(
+            "results/paper/statements_seeds.csv",
+            caption="../report/statements_seeds.rst",
+            category="The paper, statement by statement",
+        ),
+    params:
+        sets=STATEMENT_SETS,
+        counts=SEED_COUNTS,
+        statistics=STUDY["statistics"],
+    conda:
+        SFTRAIL_ENV
+    log:
+        "results/logs/paper/statements_seeds.log",
+    benchmark:
+        "results/benchmarks/paper/statements_seeds.tsv"
+    script:
+        "../scripts/statements_by_seeds.py"
+
+
 rule paper_page:
     input:
         table="results/paper/readings/default/statements.csv",
@@ -105,7 +131,11 @@ rule readings_matrix:
 
 rule paper_figure:
     input:
-        table=lambda w: {"statements": "results/paper/statements.csv", "readings": "results/paper/readings.csv"}[w.kind],
+        table=lambda w: {
+            "statements": "results/paper/statements.csv",
+            "readings": "results/paper/readings.csv",
+            "statements_seeds": "results/paper/statements_seeds.csv",
+        }[w.kind],
         code=lambda w: kind_code(w.kind),
     output:
         report(
@@ -123,7 +153,7 @@ rule paper_figure:
     benchmark:
         "results/benchmarks/paper/figure_{kind}.tsv"
     wildcard_constraints:
-        kind="statements|readings",
+        kind="statements|readings|statements_seeds",
     script:
         "../scripts/figures/{wildcards.kind}.py"
 
@@ -135,3 +165,5 @@ rule paper:
         "results/paper/statements.png",
         "results/paper/readings.csv",
         "results/paper/readings.png",
+        "results/paper/statements_seeds.csv",
+        "results/paper/statements_seeds.png",

@@ -134,6 +134,13 @@ properties:
         properties:
           statements: {type: string, description: "the statements file, relative to the workflow's directory"}
           readings: {type: array, minItems: 1, items: {type: string}, description: "the readings of study.readings evaluated"}
+          seed_counts:
+            type: array
+            items: {type: integer, minimum: 2}
+            description: >
+              Numbers of seeds the default reading's statements are also evaluated at, each on the
+              first n seeds of every case (results/paper/statements_seeds.csv and .png); those above
+              study.seeds are left out and study.seeds itself is always in.
       readings:
         type: object
         required: [default]

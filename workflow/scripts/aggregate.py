@@ -20,7 +20,7 @@ from sftrail.analysis import statistics
 from sftrail.model.randomness import generator
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from logs import checked, logged  # noqa: E402
+from logs import loaded, logged  # noqa: E402
 
 
 def per_run(ds, names):
@@ -183,20 +183,21 @@ def combine(datasets, names, statistics_spec, title, extra=(), overrides=None):
     return combined
 
 
-def _load(path):
-    with xr.open_dataset(path) as ds:
-        return ds.load()
-
-
 if __name__ == "__main__":
     with logged(snakemake) as log:
         extra = list(snakemake.params.factors)
-        paths = checked(snakemake.params.runs, log, snakemake.params.model, snakemake.params.allow_foreign)
-        combined = combine((_load(p) for p in paths), list(factors.PAPER) + extra + ["seed"],
+        shas = []   # each run's configuration, in the order of the runs
+
+        def runs():
+            for ds in loaded(snakemake.params.runs, log, snakemake.params.model, snakemake.params.allow_foreign):
+                shas.append(ds.attrs["config_sha256"])
+                yield ds
+
+        combined = combine(runs(), list(factors.PAPER) + extra + ["seed"],
                            snakemake.params.statistics, snakemake.params.title, extra,
                            snakemake.params.overrides)
         if snakemake.params.allow_foreign:  # which run came from which configuration
             combined.attrs["config_sha256_by_run_json"] = json.dumps(
-                {str(p): _load(p).attrs["config_sha256"] for p in paths}, sort_keys=True)
+                dict(zip(map(str, snakemake.params.runs), shas)), sort_keys=True)
         print(combined, file=log)
         io.write(combined, snakemake.output[0])

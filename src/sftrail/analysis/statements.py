@@ -368,8 +368,53 @@ def model_quantity(model, kind: str, args: dict) -> float:
 
 # ---- tables -------------------------------------------------------------------------------
 
+def first_seeds(datasets: dict, n: int) -> dict:
+    """Each aggregate cut to its ``n`` lowest seeds: the study as it would be at ``n`` seeds.
+
+    A run's seed fixes its sea and track, so seeds 0 … n−1 of a case are the same runs in a study
+    of any size, and the cut is the smaller study itself, not an approximation of it.
+    """
+    out = {}
+    for name, ds in datasets.items():
+        if not 2 <= n <= ds.sizes["seed"]:
+            raise ValueError(f"set {name}: {n} seeds asked of an aggregate with {ds.sizes['seed']} "
+                             "(allowed: 2 to that number)")
+        out[name] = ds.isel(seed=np.sort(np.argsort(ds["seed"].values, kind="stable")[:n]))
+    return out
+
+
+def evaluate_all(parsed: Statements, datasets: dict, model, statistics: dict, reading: str = "default") -> list:
+    """Every statement of ``parsed`` on ``datasets`` (set name -> aggregate); ``statistics``: the
+    bootstrap's seed, resamples and confidence (study.statistics); ``model`` as Evaluator's."""
+    evaluator = Evaluator(datasets, model, parsed.words, statistics["seed"], statistics["resamples"],
+                          statistics["confidence"])
+    return [evaluator.evaluate(s, reading) for s in parsed.statements]
+
+
+def by_seed_count(parsed: Statements, datasets: dict, model, statistics: dict, counts,
+                  reading: str = "default") -> list:
+    """(n, results) for each n of ``counts``: every statement evaluated on the first n seeds of
+    every case (first_seeds), each with the bootstrap it has at the full study (same generator
+    per statement), so that a verdict moves with the seeds alone."""
+    return [(n, evaluate_all(parsed, first_seeds(datasets, n), model, statistics, reading)) for n in counts]
+
+
+def seed_counts(requested, seeds: int) -> list[int]:
+    """The numbers of seeds a seed-convergence table is evaluated at: those of ``requested`` the
+    study has (2 to ``seeds``), and the study's own ``seeds``, ascending."""
+    return sorted({int(n) for n in requested if 2 <= n <= seeds} | {seeds})
+
+
 COLUMNS = ("reading", "id", "section", "figure", "paper", "what", "claim", "value", "lower", "upper", "units",
            "verdict", "words")
+
+
+SEED_COLUMNS = ("seeds", *COLUMNS)
+
+
+def seed_rows(counted) -> list[dict]:
+    """The rows of a seed-convergence table: ``counted`` as by_seed_count returns it."""
+    return [{"seeds": n, **row} for n, results in counted for row in rows(results)]
 
 
 def rows(results) -> list[dict]:

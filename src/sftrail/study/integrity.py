@@ -55,6 +55,19 @@ def _kind(attrs: dict) -> str:
     return ""
 
 
+def _whole(attrs: dict, names) -> str:
+    """The kind of a file with attributes ``attrs`` and variables ``names``; ValueError when it
+    lacks what its kind always has."""
+    kind = _kind(attrs)
+    missing = [v for v in REQUIRED.get(kind, ()) if v not in names]
+    if kind == "simulate":
+        missing += [a for a in RUN_ATTRIBUTES if a not in attrs]
+    if not kind or missing:
+        raise ValueError(f"is not a whole sftrail file ({'no kind' if not kind else kind}; missing: "
+                         f"{', '.join(missing) or 'its title and command'})")
+    return kind
+
+
 def read(path) -> tuple[dict, str]:
     """The file's attributes and its kind, after reading every variable back: raises OSError
     (or the HDF5 error netCDF4 raises) for a file that is damaged."""
@@ -65,14 +78,7 @@ def read(path) -> tuple[dict, str]:
         for var in ds.variables.values():
             var[...]
         names = set(ds.variables)
-    kind = _kind(attrs)
-    missing = [v for v in REQUIRED.get(kind, ()) if v not in names]
-    if kind == "simulate":
-        missing += [a for a in RUN_ATTRIBUTES if a not in attrs]
-    if not kind or missing:
-        raise ValueError(f"is not a whole sftrail file ({'no kind' if not kind else kind}; missing: "
-                         f"{', '.join(missing) or 'its title and command'})")
-    return attrs, kind
+    return attrs, _whole(attrs, names)
 
 
 def flat(cfg: dict, prefix: str = "") -> dict:
@@ -121,9 +127,30 @@ def _seed_of_path(path) -> int | None:
 def check(path, study_config: dict | None = None, version: str = __version__) -> Problem | None:
     """The file's problem, or None. ``study_config``: the study's resolved model configuration, to
     tell a run made under another one (None: do not compare)."""
-    path = Path(path)
+    return _judge(Path(path), lambda: read(path), study_config, version)
+
+
+def load(path, study_config: dict | None = None, version: str = __version__):
+    """(dataset, problem): the file read once, every variable into memory through xarray, and
+    check's verdict on it; the dataset is None when the file is damaged. For a job that uses the
+    file: one read instead of check's and then its own."""
+    import xarray as xr
+
+    loaded = {}
+
+    def reader():
+        with xr.open_dataset(path) as ds:
+            loaded["ds"] = ds.load()
+        return dict(loaded["ds"].attrs), _whole(loaded["ds"].attrs, set(loaded["ds"].variables))
+
+    problem = _judge(Path(path), reader, study_config, version)
+    return (None if problem is not None and problem.kind == "damaged" else loaded.get("ds")), problem
+
+
+def _judge(path: Path, reader, study_config, version) -> Problem | None:
+    """check's verdict on the file ``reader`` reads: () -> (attributes, kind), raising when damaged."""
     try:
-        attrs, kind = read(path)
+        attrs, kind = reader()
     except (OSError, RuntimeError, ValueError, KeyError, IndexError) as exc:
         text = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         return Problem(path, "damaged", text if text.startswith("is not") else f"cannot be read ({text})")

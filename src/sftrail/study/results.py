@@ -1,5 +1,5 @@
 """A results tree opened from Python: its aggregates, its run files and its problems, each file
-read through the same integrity check as the workflow's scripts (``integrity.check``)."""
+read once, through the same integrity check as the workflow's scripts (``integrity.load``)."""
 
 from __future__ import annotations
 
@@ -38,13 +38,10 @@ class Results:
 
     def open(self, path: str | Path) -> xr.Dataset:
         """Any NetCDF file of the tree as an xarray.Dataset in memory, after its integrity check."""
-        import xarray as xr
-
-        problem = integrity.check(path)
+        ds, problem = integrity.load(path)
         if problem is not None:
             raise ValueError(problem.line())
-        with xr.open_dataset(path) as ds:
-            return ds.load()
+        return ds
 
     def problems(self, study_config: dict | None = None) -> list[integrity.Problem]:
         """Damaged, foreign (against ``study_config`` when given) and left-over files (``sftrail check``)."""

@@ -11,7 +11,6 @@ from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
-import xarray as xr
 
 sys.path.append(str(Path(__file__).resolve().parents[1]))  # workflow/scripts: logs
 import logs  # noqa: E402
@@ -28,14 +27,9 @@ def logged(snakemake):
 
 
 def load_all(paths):
-    """The datasets at ``paths``, loaded into memory (the files are closed), each read through
-    first (logs.checked: a damaged file, or one of another sftrail version, stops the figure)."""
-    logs.checked(paths, sys.stderr)
-    out = []
-    for path in paths:
-        with xr.open_dataset(path) as ds:
-            out.append(ds.load())
-    return out
+    """The datasets at ``paths``, loaded into memory (the files are closed), each read once and
+    checked (logs.loaded: a damaged file, or one of another sftrail version, stops the figure)."""
+    return list(logs.loaded(paths, sys.stderr))
 
 
 def level(name, value):
