@@ -250,5 +250,5 @@ def test_the_statements_against_seeds_figure_draws_what_moves(tmp_path, drawn):
     assert list(width.columns) == ["at", "decided", "far"] and (np.diff(width.values, axis=0) < 0).all()
     figure.draw(table, tmp_path / "statements_seeds.png")
     texts = drawn[-1]
-    assert {"at", "decided", "far"} <= texts and "6\n0/3/0" not in texts
+    assert {"at", "decided", "far", "6: 1/2/0", "12: 1/2/0", "24: 2/1/0"} <= texts
     assert (tmp_path / "statements_seeds.png").stat().st_size > 20_000

@@ -30,6 +30,14 @@ def zeroed(path):
         handle.write(b"\0" * 4096)
 
 
+def emptied(path):
+    path.write_bytes(b"")     # what a full disk mid-copy leaves
+
+
+def not_netcdf(path):
+    path.write_bytes(b"garbage")
+
+
 def renamed_seed(path):
     path.rename(path.with_name("seed3.nc"))
     return path.with_name("seed3.nc")
@@ -44,7 +52,7 @@ def test_load_gives_the_file_as_xarray_reads_it(run_file):
     assert ds["time"].size > 1 and np.isfinite(ds["max_sft_displacement"].values).all()
 
 
-@pytest.mark.parametrize("fault", [truncated, zeroed, renamed_seed])
+@pytest.mark.parametrize("fault", [truncated, zeroed, emptied, not_netcdf, renamed_seed])
 def test_load_judges_a_bad_file_as_check_does(run_file, tmp_path, fault):
     path = tmp_path / "runs" / run_file.name
     path.parent.mkdir()

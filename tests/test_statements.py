@@ -119,6 +119,7 @@ def test_seed_counts_are_those_the_study_has_and_its_own():
     assert S.seed_counts([6, 12, 24, 36, 48], 12) == [6, 12]
     assert S.seed_counts([6, 12, 24, 36, 48], 48) == [6, 12, 24, 36, 48]
     assert S.seed_counts([6, 12, 24], 2) == [2]
+    assert S.seed_counts([6, 12, 24], 1) == [1]     # a one-seed study: its own table, a point each
     assert S.seed_counts([], 30) == [30]
 
 

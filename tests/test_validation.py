@@ -96,12 +96,12 @@ def test_a_malformed_study_is_refused_by_the_schema(override, named):
 def test_every_figure_kind_has_its_script_and_every_script_a_kind_or_a_rule():
     scripts = {p.stem for p in FIGURE_SCRIPTS.glob("*.py")}
     assert set(validation.FIGURE_KINDS) <= scripts
-    helpers = {"style", "tables"}
+    helpers = {"style", "tables", "verdicts"}
     paper = (ROOT / "workflow" / "rules" / "paper.smk").read_text()
     sensitivity = (ROOT / "workflow" / "rules" / "sensitivity.smk").read_text()
-    assert 'kind="statements|readings"' in paper
+    assert 'kind="statements|readings|statements_seeds"' in paper
     assert 'SENSITIVITY_FIGURES = ("indices", "distribution")' in sensitivity
-    drawn_by_rules = {"readings", "statements", "sensitivity_indices", "sensitivity_distribution"}
+    drawn_by_rules = {"readings", "statements", "statements_seeds", "sensitivity_indices", "sensitivity_distribution"}
     assert scripts - set(validation.FIGURE_KINDS) == helpers | drawn_by_rules
 
 

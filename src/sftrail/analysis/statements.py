@@ -376,9 +376,9 @@ def first_seeds(datasets: dict, n: int) -> dict:
     """
     out = {}
     for name, ds in datasets.items():
-        if not 2 <= n <= ds.sizes["seed"]:
+        if not 1 <= n <= ds.sizes["seed"]:
             raise ValueError(f"set {name}: {n} seeds asked of an aggregate with {ds.sizes['seed']} "
-                             "(allowed: 2 to that number)")
+                             "(allowed: 1 to that number)")
         out[name] = ds.isel(seed=np.sort(np.argsort(ds["seed"].values, kind="stable")[:n]))
     return out
 
@@ -401,7 +401,7 @@ def by_seed_count(parsed: Statements, datasets: dict, model, statistics: dict, c
 
 def seed_counts(requested, seeds: int) -> list[int]:
     """The numbers of seeds a seed-convergence table is evaluated at: those of ``requested`` the
-    study has (2 to ``seeds``), and the study's own ``seeds``, ascending."""
+    study has (2 to ``seeds``), and the study's own ``seeds`` (even 1), ascending."""
     return sorted({int(n) for n in requested if 2 <= n <= seeds} | {seeds})
 
 

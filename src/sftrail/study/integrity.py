@@ -5,7 +5,8 @@ a zeroed block, a full disk mid-copy), or when it lacks what its kind always has
 **foreign** when it was made by another sftrail version or under another model configuration
 than the study's: its resolved configuration differs from the study's in a key that is not one
 of the run's own factors (the paper's five, the seed, the model keys of its path). The checks
-read files with the netCDF4 library alone (no xarray), so a scan of a whole study is quick.
+read files with the netCDF4 library alone (no xarray), so a scan of a whole study is quick; a
+job that uses a file reads it once through xarray and judges that read the same way (load).
 """
 
 from __future__ import annotations
@@ -139,7 +140,7 @@ def load(path, study_config: dict | None = None, version: str = __version__):
     loaded = {}
 
     def reader():
-        with xr.open_dataset(path) as ds:
+        with xr.open_dataset(path, engine="netcdf4") as ds:   # not guessed: netCDF4's own errors, as check's
             loaded["ds"] = ds.load()
         return dict(loaded["ds"].attrs), _whole(loaded["ds"].attrs, set(loaded["ds"].variables))
 
