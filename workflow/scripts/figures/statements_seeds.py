@@ -55,7 +55,7 @@ def draw(table, path):
     value_axis(ax_b, ratios)
     ax_b.set_ylim(-0.6, len(ids) - 0.4)
     ax_b.set_yticks(range(len(ids)), ids[::-1], fontsize=6)
-    ax_b.set_xlabel(f"value / threshold (seeds {counts[0]} to {counts[-1]}, top down)", fontsize=7)
+    ax_b.set_xlabel(f"value / threshold (n = {counts[0]}–{counts[-1]} downwards)", fontsize=7, loc="right")
     ax_b.set_title("Verdict moves or stays inconclusive", loc="left")
     handles = [ax_b.plot([], [], "-o", color=c, ms=2.5, label=v)[0] for v, c in style.VERDICT_COLOURS.items()]
 
