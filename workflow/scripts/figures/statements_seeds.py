@@ -55,15 +55,16 @@ def draw(table, path):
     value_axis(ax_b, ratios)
     ax_b.set_ylim(-0.6, len(ids) - 0.4)
     ax_b.set_yticks(range(len(ids)), ids[::-1], fontsize=6)
-    ax_b.set_xlabel(f"value / threshold (n = {counts[0]}–{counts[-1]} downwards)", fontsize=7, loc="right")
+    shown = f"n = {counts[0]}–{counts[-1]} downwards" if len(counts) > 1 else f"n = {counts[0]}"
+    ax_b.set_xlabel(f"value / threshold ({shown})", fontsize=7, loc="right")
     ax_b.set_title("Verdict moves or stays inconclusive", loc="left")
     handles = [ax_b.plot([], [], "-o", color=c, ms=2.5, label=v)[0] for v, c in style.VERDICT_COLOURS.items()]
 
     width = relative_width(table)
     n = np.asarray(counts, dtype=float)
-    ax_c.plot(n, width.values, color="0.75", lw=0.6)
+    ax_c.plot(n, width.values, color="0.75", lw=0.6, marker=".", ms=2)
     median = width.median(axis=1).values
-    ax_c.plot(n, median, color="k", lw=1.6, label=f"median of {width.shape[1]} statements")
+    ax_c.plot(n, median, color="k", lw=1.6, marker="o", ms=3, label=f"median of {width.shape[1]} statements")
     ax_c.plot(n, median[0] * np.sqrt(n[0] / n), color="k", lw=1.0, ls="--", label="$\\propto n^{-1/2}$")
     ax_c.set_xscale("log")
     ax_c.set_yscale("log")
