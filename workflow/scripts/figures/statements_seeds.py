@@ -37,9 +37,7 @@ def draw(table, path):
     tallies = [table[table["seeds"] == n]["verdict"].value_counts() for n in counts]
     verdict_grid(ax_a, table, "seeds", counts,
                  [f"{n}: {t.get('reproduced', 0)}/{t.get('inconclusive', 0)}/{t.get('not reproduced', 0)}"
-                  for n, t in zip(counts, tallies)])
-    ax_a.legend().remove()
-    ax_a.tick_params(axis="x", labelrotation=90)
+                  for n, t in zip(counts, tallies)], rotation=90, legend=False)
     ax_a.set_xlabel("seeds per case\n(reproduced / inconclusive / not)", fontsize=7)
     ax_a.set_title("Verdict", loc="left")
 

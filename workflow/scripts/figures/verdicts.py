@@ -55,9 +55,10 @@ def value_axis(ax, ratios=()):
     ax.axvline(1.0, color="0.3", lw=0.6, ls=":")
 
 
-def verdict_grid(ax, table, column, columns, labels):
+def verdict_grid(ax, table, column, columns, labels, rotation=30, legend=True):
     """Statements (rows, in the table's order) against the values of ``column`` (``columns``, drawn
-    as ``labels``), each cell coloured by the verdict; the legend to the right."""
+    as ``labels`` turned by ``rotation`` degrees), each cell coloured by the verdict; the legend
+    to the right unless ``legend`` is False (a figure that has its own)."""
     ids = list(dict.fromkeys(table["id"]))
     code = {v: i for i, v in enumerate(ORDER)}
     grid = np.full((len(ids), len(columns)), np.nan)
@@ -66,12 +67,13 @@ def verdict_grid(ax, table, column, columns, labels):
     cmap = ListedColormap([style.VERDICT_COLOURS[v] for v in ORDER])
     ax.imshow(grid, aspect="auto", cmap=cmap, vmin=-0.5, vmax=len(ORDER) - 0.5, interpolation="none")
     ax.set_yticks(range(len(ids)), ids, fontsize=6)
-    ax.set_xticks(range(len(columns)), labels, fontsize=6, rotation=30, ha="right")
+    ax.set_xticks(range(len(columns)), labels, fontsize=6, rotation=rotation, ha="right")
     ax.set_xticks(np.arange(len(columns)) - 0.5, minor=True)
     ax.set_yticks(np.arange(len(ids)) - 0.5, minor=True)
     ax.grid(which="minor", color="w", lw=0.5)
     ax.grid(which="major", visible=False)
     ax.tick_params(which="minor", length=0)
-    for v in ORDER:
-        ax.plot([], [], "s", color=style.VERDICT_COLOURS[v], label=v)
-    ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize=7)
+    if legend:
+        for v in ORDER:
+            ax.plot([], [], "s", color=style.VERDICT_COLOURS[v], label=v)
+        ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize=7)
